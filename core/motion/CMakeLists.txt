@@ -12,6 +12,7 @@ rotorflow_core_module(NAME motion
     src/field_velocity_sources.cpp
     src/motion_block.cpp
     src/indicial_exact.cpp
+    src/rotating_frame.cpp
   LINK rf_grid
   TESTS
     tests/test_rigid_motion.cpp
@@ -21,6 +22,7 @@ rotorflow_core_module(NAME motion
     tests/test_field_velocity_sources.cpp
     tests/test_motion_block.cpp
     tests/test_indicial_exact.cpp
+    tests/test_rotating_frame.cpp
 )
 if(TARGET test_rf_motion)
   # The face-order test reads core/flow's header-only BlockLayout (no link to
