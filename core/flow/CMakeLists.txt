@@ -20,6 +20,7 @@ rotorflow_core_module(NAME flow
     src/inviscid_residual.cpp
     src/residual_norms.cpp
     src/lusgs.cpp
+    src/rotating_frame.cpp
     src/line_implicit.cpp
     src/dual_time.cpp
     src/loads.cpp
@@ -38,6 +39,7 @@ rotorflow_core_module(NAME flow
   TESTS
     tests/test_metrics.cpp
     tests/test_freestream.cpp
+    tests/test_rotating_frame.cpp
     tests/test_boundary_conditions.cpp
     tests/test_vortex_order.cpp
     tests/test_naca0012.cpp

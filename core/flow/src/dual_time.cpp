@@ -47,6 +47,9 @@ void FlowSolver::begin_physical_step(const grid::Grid& grid_new, const motion::G
   if (grid_new.blocks.size() != blocks_.size() || gcl.block_count() != blocks_.size())
     throw GridError(fmt::format("moving grid: {} blocks (GCL metrics {}), the solver has {}",
                                 grid_new.blocks.size(), gcl.block_count(), blocks_.size()));
+  if (frame_)
+    throw ConfigError("begin_physical_step: the solver computes in a rotating frame (set_rotating_frame); a "
+                      "time-accurate rotor moves its grid in the inertial frame instead");
   // Time levels: q^{n-1} <- q^n <- q (the first step starts both from q).
   const bool first = !has_levels_;
   has_levels_ = true;

@@ -66,7 +66,7 @@ void write_fields(const std::filesystem::path& out, const grid::Grid& g, const F
   }
   if (output.flag("vtk")) {
     std::vector<std::vector<grid::VtkArray>> cells(g.blocks.size());
-    const double qinf = 0.5 * fc.mach * fc.mach;
+    const double qinf = 0.5 * fc.coefficient_mach() * fc.coefficient_mach();
     for (std::size_t b = 0; b < g.blocks.size(); ++b) {
       const BlockData& d = s.blocks()[b];
       const BlockLayout& L = d.m.layout;

@@ -165,7 +165,7 @@ std::vector<SectionLoads> FlowSession::sectional_loads(const SectionalLoadSpec& 
     s.normal = dot(s.force, spec.normal_axis);
     s.chordwise = dot(s.force, spec.chord_axis);
     const double c = spec.chord ? spec.chord(s.r) : fc.chord;
-    const double q = spec.dynamic_pressure ? spec.dynamic_pressure(s.r) : 0.5 * fc.mach * fc.mach;
+    const double q = spec.dynamic_pressure ? spec.dynamic_pressure(s.r) : 0.5 * fc.coefficient_mach() * fc.coefficient_mach();
     s.cn = s.normal / (q * c);
     s.cc = s.chordwise / (q * c);
     s.cm = s.moment / (q * c * c);

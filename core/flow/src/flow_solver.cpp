@@ -144,6 +144,7 @@ void FlowSolver::compute_residual() {
   if (visc_)
     for (std::size_t bi = 0; bi < blocks_.size(); ++bi)
       viscous_residual_direction(blocks_[bi], static_cast<int>(bi), visc_->blocks[bi].dir);
+  if (frame_) add_rotation_source();
   if (ptime_.active) add_physical_time_term();
   if (flow_.farfield_vortex && two_d_) vortex_cl_ = forces().cl;
 }

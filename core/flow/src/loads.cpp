@@ -15,36 +15,49 @@ double FlowSolver::wall_pressure(const WallFace& wf) const {
   return pw > 0.0 ? pw : p[wf.c0];
 }
 
+// Force on the body through one wall face: the wall pressure relative to the
+// free stream's, (p - p_inf) S (the Riemann pressure of the scheme's wall flux,
+// or the extrapolated one), plus the viscous traction, and its friction part.
+// p_inf drops out of a closed surface's total only when its area vectors sum
+// to zero; an open wall (a flat plate, a wing or blade root on a symmetry
+// plane) has no such luck, so it is subtracted face by face.
+FlowSolver::FaceForce FlowSolver::face_force(const WallFace& wf) const {
+  const BlockMetrics& M = blocks_[wf.block].m;
+  // The flux along +dir is what leaves the low-end wall's fluid... with the
+  // sign flipped: the force on the body is -F at a low-end wall, +F at a high end.
+  const double s = wf.hi ? 1.0 : -1.0;
+  const double sx = M.sx[wf.dir][wf.face], sy = M.sy[wf.dir][wf.face], sz = M.sz[wf.dir][wf.face];
+  const double pinf = 1.0 / flow_.gamma;
+  FaceForce f;
+  if (flow_.wall_pressure == FlowConditions::WallPressure::Extrapolated) {
+    const double dp = wall_pressure(wf) - pinf;
+    f.total = {s * dp * sx, s * dp * sy, s * dp * sz};
+  } else {
+    f.total = {s * (wf.flux[1] - pinf * sx), s * (wf.flux[2] - pinf * sy), s * (wf.flux[3] - pinf * sz)};
+  }
+  if (visc_) {
+    // Friction on the body: -s F_v.S (the traction tau.n of the fluid).
+    f.friction = {-s * wf.vflux[1], -s * wf.vflux[2], -s * wf.vflux[3]};
+    for (int m = 0; m < 3; ++m) f.total[m] += f.friction[m];
+  }
+  return f;
+}
+
 Forces FlowSolver::forces() const {
   double fx = 0, fy = 0, fz = 0, mz = 0;
   double fxv = 0, fyv = 0;  // friction part
   for (const auto& wf : walls_) {
     const BlockMetrics& M = blocks_[wf.block].m;
-    // The flux along +dir is what leaves the low-end wall's fluid... with the
-    // sign flipped: the force on the body is -F at a low-end wall, +F at a high end.
-    const double s = wf.hi ? 1.0 : -1.0;
-    double px = s * wf.flux[1], py = s * wf.flux[2], pz = s * wf.flux[3];
-    if (flow_.wall_pressure == FlowConditions::WallPressure::Extrapolated) {
-      const double pw = wall_pressure(wf);
-      px = s * pw * M.sx[wf.dir][wf.face];
-      py = s * pw * M.sy[wf.dir][wf.face];
-      pz = s * pw * M.sz[wf.dir][wf.face];
-    }
-    if (visc_) {
-      // Friction on the body: -s F_v.S (the traction tau.n of the fluid).
-      const double vx = -s * wf.vflux[1], vy = -s * wf.vflux[2], vz = -s * wf.vflux[3];
-      px += vx;
-      py += vy;
-      pz += vz;
-      fxv += vx;
-      fyv += vy;
-    }
-    fx += px;
-    fy += py;
-    fz += pz;
-    mz += (M.fx[wf.dir][wf.face] - flow_.x_ref) * py - (M.fy[wf.dir][wf.face] - flow_.y_ref) * px;
+    const FaceForce f = face_force(wf);
+    fx += f.total[0];
+    fy += f.total[1];
+    fz += f.total[2];
+    fxv += f.friction[0];
+    fyv += f.friction[1];
+    mz += (M.fx[wf.dir][wf.face] - flow_.x_ref) * f.total[1] - (M.fy[wf.dir][wf.face] - flow_.y_ref) * f.total[0];
   }
-  const double qinf = 0.5 * flow_.mach * flow_.mach;  // rho_inf = 1, |V_inf| = M
+  const double vref = flow_.coefficient_mach();
+  const double qinf = 0.5 * vref * vref;  // rho_inf = 1, a_inf = 1
   const double ref = qinf * flow_.chord * span_;
   const double al = flow_.alpha_deg * std::numbers::pi / 180.0;
   Forces f;
@@ -60,7 +73,7 @@ Forces FlowSolver::forces() const {
 
 std::vector<SurfacePoint> FlowSolver::surface() const {
   std::vector<SurfacePoint> out;
-  const double qinf = 0.5 * flow_.mach * flow_.mach;
+  const double qinf = 0.5 * flow_.coefficient_mach() * flow_.coefficient_mach();
   for (const auto& wf : walls_) {
     const BlockMetrics& M = blocks_[wf.block].m;
     const double sx = M.sx[wf.dir][wf.face], sy = M.sy[wf.dir][wf.face], sz = M.sz[wf.dir][wf.face];
@@ -87,26 +100,14 @@ std::vector<SurfacePoint> FlowSolver::surface() const {
 }
 
 std::vector<WallFaceLoad> FlowSolver::wall_loads() const {
-  // The per-face terms of forces(): the same pressure (Riemann flux or
-  // extrapolated) and friction, before any reduction.
+  // The per-face terms of forces(), before any reduction.
   std::vector<WallFaceLoad> out;
   out.reserve(walls_.size());
   for (const auto& wf : walls_) {
     const BlockMetrics& M = blocks_[wf.block].m;
-    const double s = wf.hi ? 1.0 : -1.0;
-    double px = s * wf.flux[1], py = s * wf.flux[2], pz = s * wf.flux[3];
-    if (flow_.wall_pressure == FlowConditions::WallPressure::Extrapolated) {
-      const double pw = wall_pressure(wf);
-      px = s * pw * M.sx[wf.dir][wf.face];
-      py = s * pw * M.sy[wf.dir][wf.face];
-      pz = s * pw * M.sz[wf.dir][wf.face];
-    }
-    if (visc_) {
-      px -= s * wf.vflux[1];
-      py -= s * wf.vflux[2];
-      pz -= s * wf.vflux[3];
-    }
-    out.push_back({M.fx[wf.dir][wf.face], M.fy[wf.dir][wf.face], M.fz[wf.dir][wf.face], px, py, pz});
+    const FaceForce f = face_force(wf);
+    out.push_back({M.fx[wf.dir][wf.face], M.fy[wf.dir][wf.face], M.fz[wf.dir][wf.face], f.total[0], f.total[1],
+                   f.total[2]});
   }
   return out;
 }

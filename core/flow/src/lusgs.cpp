@@ -30,6 +30,7 @@ void FlowSolver::implicit_diagonal(BlockData& b, double cfl, bool line) {
   auto wstate = [&](std::size_t c) { return State{W[0][c], W[1][c], W[2][c], W[3][c], W[4][c]}; };
   const bool moving = !b.grid_flux[0].empty();
   const double time_diag = ptime_.active ? ptime_.c_new / ptime_.dt : 0.0;
+  const double omega_abs = frame_ ? motion::norm(frame_->omega) : 0.0;
   // Viscous runs: the thin-layer direction's faces add their viscous spectral
   // radius sigma_v to the diagonal and 2 sigma_v to the split Jacobians (the
   // scalar viscous Jacobian is symmetric: +sigma_v on the diagonal, -sigma_v
@@ -57,14 +58,17 @@ void FlowSolver::implicit_diagonal(BlockData& b, double cfl, bool line) {
         // adds the implicit physical-time term c_new Vt^{n+1} / dt.
         // The line solver (line) adds its 5x5 blocks of the flux Jacobians
         // to V/dtau + BDF term itself.
+        // Rotating frame: the momentum source's spectral radius |omega| V.
+        const double sum_extra = frame_ ? omega_abs * M.volume[c] : 0.0;
         if (!vb) {
-          b.diag[c] = line ? sum / cfl + (ptime_.active ? time_diag * b.vt[0][c] : 0.0)
-                           : sum * (1.0 / cfl + eps1) + (ptime_.active ? time_diag * b.vt[0][c] : 0.0);
+          b.diag[c] = sum_extra + (line ? sum / cfl + (ptime_.active ? time_diag * b.vt[0][c] : 0.0)
+                                        : sum * (1.0 / cfl + eps1) + (ptime_.active ? time_diag * b.vt[0][c] : 0.0));
         } else {
           const std::size_t f0 = face_of(vdir, cc[vdir], i, j, k);
           const double sv = sigv[f0] + sigv[f0 + 1];
-          b.diag[c] = line ? (sum + sv) / cfl + (ptime_.active ? time_diag * b.vt[0][c] : 0.0)
-                           : (sum + sv) / cfl + sum * eps1 + sv + (ptime_.active ? time_diag * b.vt[0][c] : 0.0);
+          b.diag[c] = sum_extra + (line ? (sum + sv) / cfl + (ptime_.active ? time_diag * b.vt[0][c] : 0.0)
+                                        : (sum + sv) / cfl + sum * eps1 + sv +
+                                              (ptime_.active ? time_diag * b.vt[0][c] : 0.0));
           vb->dt_local[c] = cfl * M.volume[c] / (sum + sv);
         }
       }

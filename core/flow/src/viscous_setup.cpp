@@ -30,11 +30,12 @@ void FlowSolver::setup_viscous(const grid::Grid& grid) {
   const ViscousSettings& vs = flow_.viscous;
   if (!(vs.temperature_k > 0.0))
     throw ConfigError(fmt::format("flow.temperature_k: expected > 0 K, got {}", vs.temperature_k));
-  if (!(flow_.mach > 0.0)) throw ConfigError("flow.mach: a viscous run needs a free-stream Mach number > 0");
+  if (!(flow_.coefficient_mach() > 0.0))
+    throw ConfigError("flow.mach: a viscous run needs a free-stream (or reference) Mach number > 0");
   visc_ = std::make_shared<ViscousState>();
   ViscousState& V = *visc_;
   V.settings = vs;
-  V.re_a = vs.reynolds / flow_.mach;
+  V.re_a = vs.reynolds / flow_.coefficient_mach();  // Re on the reference speed
   V.s_ratio = kSutherlandK / vs.temperature_k;
   V.t_wall = vs.wall_temperature_k > 0.0 ? vs.wall_temperature_k / vs.temperature_k : 0.0;
   V.blocks.resize(blocks_.size());
@@ -155,29 +156,42 @@ void FlowSolver::set_wall_velocity(const grid::Grid& plus, const grid::Grid& min
     return x;
   };
   for (const auto& wf : walls_) {
-    const BlockData& b = blocks_[wf.block];
-    const BlockLayout& L = b.m.layout;
-    ViscousBlock& vb = visc_->blocks[wf.block];
-    auto& wv = vb.wall_velocity[wf.dir];
-    if (wv[0].size() != L.face_count(wf.dir))
-      for (auto& comp : wv) comp.assign(L.face_count(wf.dir), 0.0);
+    const BlockLayout& L = blocks_[wf.block].m.layout;
     const int nf = L.cells(wf.dir) + 1;
     const int f = static_cast<int>(wf.face % nf), line = static_cast<int>(wf.face / nf);
     const int na = wf.dir == 0 ? L.cj : L.ci;
     const int a = line % na, bb = line / na;
     const auto xp = centre(plus.blocks[wf.block], wf.dir, f, a, bb);
     const auto xm = centre(minus.blocks[wf.block], wf.dir, f, a, bb);
-    double v[3] = {(xp[0] - xm[0]) / two_h, (xp[1] - xm[1]) / two_h, (xp[2] - xm[2]) / two_h};
-    // Normal component from the GCL grid flux (the one the inviscid flux uses).
-    const double sx = b.m.sx[wf.dir][wf.face], sy = b.m.sy[wf.dir][wf.face], sz = b.m.sz[wf.dir][wf.face];
-    const double s2 = sx * sx + sy * sy + sz * sz;
-    const double gf = b.grid_flux[wf.dir].empty() ? 0.0 : b.grid_flux[wf.dir][wf.face];
-    const double corr = (gf - (v[0] * sx + v[1] * sy + v[2] * sz)) / s2;
-    v[0] += corr * sx;
-    v[1] += corr * sy;
-    v[2] += corr * sz;
-    for (int m = 0; m < 3; ++m) wv[m][wf.face] = v[m];
+    store_wall_velocity(wf, {(xp[0] - xm[0]) / two_h, (xp[1] - xm[1]) / two_h, (xp[2] - xm[2]) / two_h});
   }
+}
+
+void FlowSolver::set_wall_velocity(
+    const std::function<std::array<double, 3>(const std::array<double, 3>&)>& velocity) {
+  if (!visc_) return;
+  for (const auto& wf : walls_) {
+    const BlockMetrics& M = blocks_[wf.block].m;
+    store_wall_velocity(wf, velocity({M.fx[wf.dir][wf.face], M.fy[wf.dir][wf.face], M.fz[wf.dir][wf.face]}));
+  }
+}
+
+void FlowSolver::store_wall_velocity(const WallFace& wf, std::array<double, 3> v) {
+  const BlockData& b = blocks_[wf.block];
+  const BlockLayout& L = b.m.layout;
+  auto& wv = visc_->blocks[wf.block].wall_velocity[wf.dir];
+  if (wv[0].size() != L.face_count(wf.dir))
+    for (auto& comp : wv) comp.assign(L.face_count(wf.dir), 0.0);
+  // Normal component from the grid flux (the one the inviscid flux uses), so
+  // the wall face carries no mass flux.
+  const double sx = b.m.sx[wf.dir][wf.face], sy = b.m.sy[wf.dir][wf.face], sz = b.m.sz[wf.dir][wf.face];
+  const double s2 = sx * sx + sy * sy + sz * sz;
+  const double gf = b.grid_flux[wf.dir].empty() ? 0.0 : b.grid_flux[wf.dir][wf.face];
+  const double corr = (gf - (v[0] * sx + v[1] * sy + v[2] * sz)) / s2;
+  v[0] += corr * sx;
+  v[1] += corr * sy;
+  v[2] += corr * sz;
+  for (int m = 0; m < 3; ++m) wv[m][wf.face] = v[m];
 }
 
 void FlowSolver::viscous_begin_step(const grid::Grid& grid_new, bool first) {

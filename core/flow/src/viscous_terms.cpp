@@ -63,7 +63,7 @@ void FlowSolver::fill_turbulence_block(int bi) {
   for (int e = 0; e < kMaxTransportEquations; ++e)
     t.transport[e] = e < visc_->transport_equations ? vb.transport[e].data() : nullptr;
   t.reynolds = visc_->re_a;
-  t.mach = flow_.mach;
+  t.mach = flow_.coefficient_mach();
   t.gamma = flow_.gamma;
   // Dual time stepping: the BDF physical-time term of the transport equations.
   t.dt_physical = ptime_.active ? ptime_.dt : 0.0;

@@ -75,3 +75,27 @@ TEST(FreeStream, PreservedOnPerturbedExtrudedCMeshWithWakeCutAndPeriodicSpan) {
   s.compute_residual();
   EXPECT_LT(relative_residual(s), 1e-12);
 }
+
+TEST(FreeStream, OpenWallCarriesNoForce) {
+  // A flat plate (the JMin face an inviscid wall, the rest far field) in a
+  // uniform stream along it: the wall pressure is p_inf everywhere, so force
+  // and moment vanish. An open surface's area vectors do not sum to zero, so
+  // integrating p instead of p - p_inf gives CL = -p_inf / q_inf = -35.7 at M 0.2.
+  grid::Grid g;
+  g.blocks.push_back(fixtures::box_block(9, 7, 5, 1.0, 0.8, 0.6, 0.0, 1));
+  for (int f = 0; f < 6; ++f)
+    g.patches.push_back(fixtures::face_patch(g.blocks[0], 0, static_cast<grid::Face>(f),
+                                             f == static_cast<int>(grid::Face::JMin) ? grid::BcType::InviscidWall
+                                                                                     : grid::BcType::FarField));
+  for (auto wall : {FlowConditions::WallPressure::Flux, FlowConditions::WallPressure::Extrapolated}) {
+    FlowConditions fc;
+    fc.mach = 0.2;
+    fc.wall_pressure = wall;
+    FlowSolver s(g, fc, fixtures::roe("koren"));
+    s.compute_residual();
+    const Forces f = s.forces();
+    EXPECT_NEAR(f.cl, 0.0, 1e-12);
+    EXPECT_NEAR(f.cd, 0.0, 1e-12);
+    EXPECT_NEAR(f.cm, 0.0, 1e-12);
+  }
+}

@@ -17,7 +17,9 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "rotorflow/flow/flow_state.hpp"
 #include "rotorflow/flow/halo_exchange.hpp"
 #include "rotorflow/grid/structured_grid.hpp"
+#include "rotorflow/motion/rotating_frame.hpp"
 #include "rotorflow/sdk/flux_scheme.hpp"
 
 namespace rotorflow::motion {
@@ -106,6 +109,21 @@ class FlowSolver {
   // flux. Call after begin_physical_step. The no-slip ghosts then give the
   // fluid the wall's velocity (u = x_t at the wall face).
   void set_wall_velocity(const grid::Grid& plus, const grid::Grid& minus, double two_h);
+  // Steady flow in a rotating frame (hover; motion/rotating_frame.hpp), the
+  // grid fixed in the frame and the absolute velocity as the variable: every
+  // face gets the grid flux of the frame velocity omega x (x - origin) (exact,
+  // so the free stream at rest is preserved to round-off), the momentum
+  // residual the source V rho omega x u, the implicit diagonal |omega| V (the
+  // source's spectral radius: lets the local pseudo-time steps of the far
+  // field exceed 1/|omega| without changing the converged state), and viscous
+  // runs' no-slip walls the frame velocity. `grid` is the solver's grid.
+  // Time-accurate steps are for grids moving in the inertial frame:
+  // begin_physical_step refuses a solver with a rotating frame.
+  void set_rotating_frame(const grid::Grid& grid, const motion::RotatingFrame& frame);
+  const std::optional<motion::RotatingFrame>& rotating_frame() const { return frame_; }
+  // Viscous runs: the no-slip wall faces move with velocity(face centre); the
+  // wall-normal part is replaced by the grid flux / |S| as in set_wall_velocity.
+  void set_wall_velocity(const std::function<std::array<double, 3>(const std::array<double, 3>&)>& velocity);
   // One explicit SSP-RK3 step of global time step dt (time-accurate).
   void rk3_step(double dt);
   // Largest stable explicit global time step at `cfl`.
@@ -205,9 +223,16 @@ class FlowSolver {
   };
   std::vector<WallFace> walls_;
   double wall_pressure(const WallFace& wf) const;
+  struct FaceForce {
+    std::array<double, 3> total{}, friction{};
+  };
+  FaceForce face_force(const WallFace& wf) const;
   double span_ = 1.0;
   double vortex_cl_ = 0.0;
   PhysicalTimeTerm ptime_;
+  std::optional<motion::RotatingFrame> frame_;
+  void add_rotation_source();
+  void store_wall_velocity(const WallFace& wf, std::array<double, 3> v);
   ImplicitScheme implicit_ = ImplicitScheme::Lusgs;
   int line_refresh_ = 1;
   int line_age_ = 0;         // iterations since the last line factorisation

@@ -39,6 +39,11 @@ struct FlowConditions {
   enum class WallPressure { Flux, Extrapolated };
   WallPressure wall_pressure = WallPressure::Flux;
   double chord = 1.0;
+  // Speed (Mach number) of the coefficients' dynamic pressure and of the
+  // Reynolds number; 0: the free stream's. A hovering rotor (free stream at
+  // rest) uses its tip Mach number.
+  double reference_mach = 0.0;
+  double coefficient_mach() const { return reference_mach > 0.0 ? reference_mach : mach; }
   double x_ref = 0.25, y_ref = 0.0, z_ref = 0.0;  // moment reference (quarter chord)
   // Thin-layer Navier-Stokes terms (viscous.hpp); reynolds 0 = Euler.
   ViscousSettings viscous;
