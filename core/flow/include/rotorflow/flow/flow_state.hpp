@@ -78,6 +78,11 @@ struct SurfacePoint {
 struct WallFaceLoad {
   double x, y, z;     // face centre
   double fx, fy, fz;  // force on the body, rho_inf a_inf^2 L^2
+  // Where the face is: block, the direction of its normal (0 = i, 1 = j,
+  // 2 = k) and its low-corner node (i, j, k) (e.g. the spanwise strip k of a
+  // C-H blade mesh's j = 0 wall).
+  int block = 0, dir = 0;
+  std::array<int, 3> node{};
 };
 
 struct BlockData {

@@ -1,0 +1,7 @@
+# Case kind `rotor_cfd` (issue 16): 3-D blade CFD of a rotor, hover in the
+# blade's rotating frame; sectional airloads, surface pressures and rotor
+# totals from the flow solver's wall faces.
+rotorflow_core_module(NAME rotor_cfd
+  SOURCES src/blade_sections.cpp
+  LINK rf_flow rf_grid
+  TESTS tests/test_blade_sections.cpp)
