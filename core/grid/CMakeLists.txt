@@ -11,6 +11,9 @@ rotorflow_core_module(NAME grid
     src/extrude.cpp
     src/vtk_writer.cpp
     src/airfoil_grid.cpp
+    src/blade_planform.cpp
+    src/blade_mesh.cpp
+    src/blade_mesh_params.cpp
   TESTS
     tests/test_airfoil.cpp
     tests/test_c_mesh.cpp
@@ -18,4 +21,6 @@ rotorflow_core_module(NAME grid
     tests/test_plot3d.cpp
     tests/test_extrude_vtk.cpp
     tests/test_airfoil_grid.cpp
+    tests/test_blade_planform.cpp
+    tests/test_blade_mesh.cpp
 )

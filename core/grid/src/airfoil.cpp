@@ -116,6 +116,46 @@ bool parse_numbers(const std::string& s, std::vector<double>& out) {
 
 }  // namespace
 
+void check_airfoil_contour(const AirfoilCoordinates& a, const std::string& where, const std::vector<int>& lines) {
+  const std::size_t n = a.size();
+  auto at = [&](std::size_t k) {
+    return lines.size() == n ? fmt::format("{}:{}", where, lines[k]) : fmt::format("{}: point {}", where, k + 1);
+  };
+  if (n < 4) throw GridError(fmt::format("{}: only {} points in the contour", where, n));
+  // A blunt base is the straight segment last -> first point: it may be thick,
+  // but not a missing part of the contour.
+  const double gap = std::hypot(a.x.back() - a.x.front(), a.y.back() - a.y.front());
+  if (gap > kMaxTrailingEdgeGap)
+    throw GridError(fmt::format("{}: the contour does not close: its ends (line {} and {}) are {:.4g} chords apart "
+                                "(a blunt trailing edge may be at most {} chords thick)",
+                                at(0), lines.size() == n ? lines.front() : 1, lines.size() == n ? lines.back() : int(n),
+                                gap, kMaxTrailingEdgeGap));
+  // Self-intersection: every pair of non-adjacent segments, the base segment
+  // (n-1 -> 0) included when the trailing edge is open.
+  const bool open = gap > 0;
+  const std::size_t nseg = open ? n : n - 1;
+  auto seg = [&](std::size_t s) {
+    const std::size_t e = s + 1 == n ? 0 : s + 1;
+    return std::array<double, 4>{a.x[s], a.y[s], a.x[e], a.y[e]};
+  };
+  auto cross = [](double ax, double ay, double bx, double by) { return ax * by - ay * bx; };
+  for (std::size_t s = 0; s < nseg; ++s) {
+    const auto p = seg(s);
+    for (std::size_t t = s + 2; t < nseg; ++t) {
+      if (s == 0 && t + 1 == nseg && (open || a.closed_trailing_edge(0.0))) continue;  // adjacent through the TE
+      const auto q = seg(t);
+      const double d1 = cross(p[2] - p[0], p[3] - p[1], q[0] - p[0], q[1] - p[1]);
+      const double d2 = cross(p[2] - p[0], p[3] - p[1], q[2] - p[0], q[3] - p[1]);
+      const double d3 = cross(q[2] - q[0], q[3] - q[1], p[0] - q[0], p[1] - q[1]);
+      const double d4 = cross(q[2] - q[0], q[3] - q[1], p[2] - q[0], p[3] - q[1]);
+      if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+        throw GridError(fmt::format("{}: the contour intersects itself: the segment from this point crosses the "
+                                    "segment from {}",
+                                    at(s), at(t)));
+    }
+  }
+}
+
 AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw IoError(fmt::format("{}: cannot open airfoil coordinate file", file.string()));
@@ -151,6 +191,7 @@ AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file) {
     throw IoError(fmt::format("{}: only {} coordinate lines, need at least 5", file.string(), rows.size()));
 
   std::vector<double> xs, ys;
+  std::vector<int> ls;  // file line of each point (for messages)
   // Lednicer: the first numeric line holds the point counts of both surfaces.
   const auto& h = rows.front().v;
   const bool lednicer = h[0] >= 2 && h[1] >= 2 && std::floor(h[0]) == h[0] && std::floor(h[1]) == h[1];
@@ -163,26 +204,31 @@ AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file) {
     for (std::size_t k = nu + nl; k > nu; --k) {
       xs.push_back(rows[k].v[0]);
       ys.push_back(rows[k].v[1]);
+      ls.push_back(rows[k].line);
     }
     const bool shared_le = std::hypot(rows[1].v[0] - rows[nu + 1].v[0], rows[1].v[1] - rows[nu + 1].v[1]) < 1e-12;
     for (std::size_t k = shared_le ? 2 : 1; k <= nu; ++k) {
       xs.push_back(rows[k].v[0]);
       ys.push_back(rows[k].v[1]);
+      ls.push_back(rows[k].line);
     }
   } else {
     // Selig: TE -> upper -> LE -> lower -> TE; reverse to lower-first order.
     for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
       xs.push_back(it->v[0]);
       ys.push_back(it->v[1]);
+      ls.push_back(it->line);
     }
     // Selig runs counter-clockwise (upper first); after reversal the first half
     // must be the lower surface. Check with the signed area.
   }
   // Remove exact duplicate consecutive points (some files repeat the LE).
+  std::vector<int> lines;
   for (std::size_t k = 0; k < xs.size(); ++k) {
     if (!a.x.empty() && a.x.back() == xs[k] && a.y.back() == ys[k]) continue;
     a.x.push_back(xs[k]);
     a.y.push_back(ys[k]);
+    lines.push_back(ls[k]);
   }
   double area2 = 0;  // twice the signed area; clockwise (lower first) is negative
   for (std::size_t k = 0; k + 1 < a.size(); ++k) area2 += a.x[k] * a.y[k + 1] - a.x[k + 1] * a.y[k];
@@ -190,6 +236,7 @@ AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file) {
   if (area2 > 0) {
     std::reverse(a.x.begin(), a.x.end());
     std::reverse(a.y.begin(), a.y.end());
+    std::reverse(lines.begin(), lines.end());
   }
   const double xmin = *std::min_element(a.x.begin(), a.x.end());
   const double xmax = *std::max_element(a.x.begin(), a.x.end());
@@ -200,6 +247,7 @@ AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file) {
     a.y[k] /= c;
   }
   if (a.name.empty()) a.name = file.filename().string();
+  check_airfoil_contour(a, file.string(), lines);
   return a;
 }
 

@@ -41,12 +41,25 @@ AirfoilCoordinates naca4(const std::string& digits, bool closed_te, int n_per_si
 // The TMR sharp NACA 0012, sampled like naca4.
 AirfoilCoordinates naca0012_sharp(int n_per_side = 401);
 
+// Largest trailing-edge gap (chords) of a coordinate file: a wider one means
+// the contour does not close (a surface missing or out of order).
+inline constexpr double kMaxTrailingEdgeGap = 0.05;
+
+// Refuses a contour (unit chord, AirfoilCoordinates order) whose ends are more
+// than kMaxTrailingEdgeGap apart ("does not close") or whose segments cross
+// (self-intersection; the base segment of a blunt TE included). Throws
+// GridError "WHERE:LINE: ..." with `lines` the file line of each point (or point
+// numbers when `lines` is empty).
+void check_airfoil_contour(const AirfoilCoordinates& a, const std::string& where, const std::vector<int>& lines = {});
+
 // Reads a coordinate file, detecting the format: Selig (name line, then x y from
 // the TE over the upper surface to the LE and back over the lower surface) or
 // Lednicer (name line, a line "N_upper N_lower", then the upper surface LE->TE
 // and the lower surface LE->TE, blank lines between). Returns the section in
 // the AirfoilCoordinates order, shifted so min x = 0 and scaled to unit chord
-// (max x - min x); no rotation. Throws IoError "FILE:LINE: ..." on malformed input.
+// (max x - min x); no rotation. Throws IoError "FILE:LINE: ..." on malformed input
+// and GridError (check_airfoil_contour) on a contour that does not close or
+// intersects itself.
 AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file);
 
 // Closes a blunt trailing edge (as XFOIL's TGAP does): both surfaces move

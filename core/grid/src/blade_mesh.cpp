@@ -1,0 +1,290 @@
+#include "rotorflow/grid/blade_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "rotorflow/grid/c_mesh.hpp"
+#include "rotorflow/grid/extrude.hpp"
+#include "rotorflow/grid/plot3d.hpp"
+#include "rotorflow/grid/vtk_writer.hpp"
+#include "rotorflow/sdk/errors.hpp"
+
+namespace rotorflow::grid {
+
+namespace {
+
+// n nodes from a (first spacing d) to b, spacing growing geometrically;
+// uniform when d is not smaller than the uniform spacing.
+std::vector<double> geometric_nodes(double a, double b, int n, double d) {
+  const int steps = n - 1;
+  const double len = std::abs(b - a), dir = b > a ? 1.0 : -1.0;
+  std::vector<double> out(static_cast<std::size_t>(n));
+  double r = 1.0;
+  if (d * steps < len) {
+    auto sum = [&](double q) { return d * (std::pow(q, steps) - 1) / (q - 1); };
+    double lo = 1.0 + 1e-12, hi = 2.0;
+    while (sum(hi) < len) hi *= 2;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (sum(mid) < len ? lo : hi) = mid;
+    }
+    r = 0.5 * (lo + hi);
+  } else {
+    d = len / steps;
+  }
+  double s = 0, h = d;
+  for (int m = 0; m < n; ++m) {
+    out[m] = a + dir * s;
+    s += h;
+    h *= r;
+  }
+  out.back() = b;
+  return out;
+}
+
+// Elliptic cap: thickness factor of cap section m (1..n), 0 at m = n.
+double cap_thickness(int m, int n) {
+  const double u = static_cast<double>(m) / n;
+  return m >= n ? 0.0 : std::sqrt(std::max(0.0, 1 - u * u));
+}
+
+const BoundaryPatch& find_patch(const Grid& g, const std::string& family, Face f) {
+  for (const auto& p : g.patches)
+    if (p.family == family && p.face == f) return p;
+  throw GridError(fmt::format("blade mesh: the section grid has no '{}' patch on {}", family, to_string(f)));
+}
+
+}  // namespace
+
+BladeSpanLayout blade_span_layout(const BladePlanform& p, const BladeMeshOptions& o) {
+  check_planform(p);
+  if (o.span < 3) throw ConfigError(fmt::format("mesh.span: {} nodes on the blade, need >= 3", o.span));
+  if (o.tip_cap_sections < 1)
+    throw ConfigError(fmt::format("mesh.tip_cap_sections: {} must be >= 1", o.tip_cap_sections));
+  if (o.tip_span < o.tip_cap_sections + 1)
+    throw ConfigError(fmt::format("mesh.tip_span: {} nodes beyond the tip, need > tip_cap_sections = {} (the cap and "
+                                  "at least one plane to the far field)",
+                                  o.tip_span, o.tip_cap_sections));
+  if (o.hub_span != 0 && o.hub_span < o.tip_cap_sections + 1)
+    throw ConfigError(fmt::format("mesh.hub_span: {} nodes inboard of the root, need 0 or > tip_cap_sections = {}",
+                                  o.hub_span, o.tip_cap_sections));
+  const double c_ref = p.reference_chord(), len = p.radius - p.root_cutout;
+  const double mean = len / (o.span - 1) / c_ref;  // reference chords
+  const double ds_tip = (o.tip_spacing > 0 ? o.tip_spacing : std::min(0.1, 0.5 * mean)) * c_ref;
+  const double ds_root = (o.root_spacing > 0 ? o.root_spacing : 0.5 * mean) * c_ref;
+  if (ds_tip >= len / (o.span - 1) * 1.5 || ds_root >= len / (o.span - 1) * 1.5)
+    throw ConfigError(fmt::format("mesh: root_spacing {} / tip_spacing {} reference chords exceed 1.5 times the mean "
+                                  "spanwise spacing {} on the blade; use more span points or smaller spacings",
+                                  ds_root / c_ref, ds_tip / c_ref, mean));
+  const double ff_span = (o.farfield_span_chords > 0 ? o.farfield_span_chords : o.farfield_chords) * c_ref;
+  const int nc = o.tip_cap_sections;
+  if (!(ff_span > (nc + 1) * ds_tip))
+    throw ConfigError(fmt::format("mesh.farfield_span_chords: {} reference chords does not reach beyond the tip cap",
+                                  ff_span / c_ref));
+  BladeSpanLayout L;
+  auto push = [&](double z, double r, double t) {
+    L.z.push_back(z);
+    L.radius.push_back(r);
+    L.thickness.push_back(t);
+  };
+  // Inboard extension: hub_radius -> closed root cap -> root.
+  if (o.hub_span > 0) {
+    const double z_cap = p.root_cutout - nc * ds_root;
+    if (!(o.hub_radius >= 0 && o.hub_radius < z_cap - ds_root))
+      throw ConfigError(fmt::format("mesh.hub_radius: {} must be >= 0 and below the root cap at {} ({})", o.hub_radius,
+                                    z_cap, p.length_unit));
+    const auto zin = geometric_nodes(z_cap, o.hub_radius, o.hub_span - nc + 1, ds_root);
+    for (int m = static_cast<int>(zin.size()) - 1; m >= 1; --m) push(zin[m], p.root_cutout, 0.0);
+    for (int m = nc; m >= 1; --m) push(p.root_cutout - m * ds_root, p.root_cutout, cap_thickness(m, nc));
+  }
+  L.k_root = L.nk();
+  L.k_wall_begin = o.hub_span > 0 ? L.k_root - nc : 0;
+  // The blade: two-sided Vinokur clustering to root and tip.
+  const auto f = vinokur_two_sided(o.span, ds_root / len, ds_tip / len);
+  for (int m = 0; m < o.span; ++m) {
+    const double z = p.root_cutout + f[m] * len;
+    push(z, std::clamp(z, p.root_cutout, p.radius), 1.0);
+  }
+  L.z[L.k_root] = p.root_cutout;
+  L.z.back() = p.radius;
+  L.radius.back() = p.radius;
+  L.k_tip = L.nk() - 1;
+  for (int m = 1; m <= nc; ++m) push(p.radius + m * ds_tip, p.radius, cap_thickness(m, nc));
+  L.k_wall_end = L.nk() - 1;
+  const auto zout = geometric_nodes(p.radius + nc * ds_tip, p.radius + ff_span, o.tip_span - nc + 1, ds_tip);
+  for (std::size_t m = 1; m < zout.size(); ++m) push(zout[m], p.radius, 0.0);
+  for (int k = 1; k < L.nk(); ++k)
+    if (!(L.z[k] > L.z[k - 1]))
+      throw ConfigError(fmt::format("mesh: span positions do not increase at k = {} (z = {} after {}); check "
+                                    "root_spacing/tip_spacing/hub_radius",
+                                    k, L.z[k], L.z[k - 1]));
+  return L;
+}
+
+void collapse_section(Grid& g, double thickness, double decay) {
+  if (thickness >= 1) return;
+  const BoundaryPatch& wall = find_patch(g, "wall", Face::JMin);
+  Block& b = g.blocks.at(0);
+  const int ni = b.ni, nj = b.nj, i0 = wall.begin[0], i1 = wall.end[0];
+  if (i0 + i1 != ni - 1)
+    throw GridError("collapse_section: the wall is not symmetric in i (mirror pairs i <-> ni-1-i needed)");
+  const double keep = std::max(thickness, 0.0);
+  // Mid points of the pairs from the unmoved wall first (both halves move).
+  std::vector<double> mxs(static_cast<std::size_t>(ni)), mys(mxs);
+  for (int i = i0; i <= i1; ++i) {
+    const auto wi = b.node(i, 0, 0), wm = b.node(ni - 1 - i, 0, 0);
+    mxs[i] = 0.5 * (b.x[wi] + b.x[wm]);
+    mys[i] = 0.5 * (b.y[wi] + b.y[wm]);
+  }
+  for (int i = i0; i <= i1; ++i) {
+    const auto wi = b.node(i, 0, 0);
+    const double mx = mxs[i], my = mys[i];
+    const double dx = (1 - keep) * (mx - b.x[wi]), dy = (1 - keep) * (my - b.y[wi]);
+    // Arc length along the (unmoved) j line.
+    std::vector<double> arc(static_cast<std::size_t>(nj), 0.0);
+    for (int j = 1; j < nj; ++j) {
+      const auto a = b.node(i, j - 1, 0), c = b.node(i, j, 0);
+      arc[j] = arc[j - 1] + std::hypot(b.x[c] - b.x[a], b.y[c] - b.y[a]);
+    }
+    for (int j = 0; j < nj; ++j) {
+      const double s = arc[j];
+      const double u = std::min(s / decay, 1.0), w = 1 - u * u * (3 - 2 * u);
+      if (w <= 0) break;
+      for (int k = 0; k < b.nk; ++k) {
+        const auto n = b.node(i, j, k);
+        if (j == 0 && keep == 0) {
+          b.x[n] = mx;  // exactly the mid point: both sides of the cut coincide bit for bit
+          b.y[n] = my;
+        } else {
+          b.x[n] += w * dx;
+          b.y[n] += w * dy;
+        }
+      }
+    }
+  }
+}
+
+Grid make_blade_ch_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
+  if (o.wrap % 2 == 0) throw ConfigError(fmt::format("mesh.wrap: {} must be odd (one node on the leading edge)", o.wrap));
+  if (o.root_bc != BcType::Symmetry && o.root_bc != BcType::InviscidWall)
+    throw ConfigError("mesh.root: the root plane is symmetry or inviscid_wall");
+  const BladeSpanLayout L = blade_span_layout(p, o);
+  const double c_ref = p.reference_chord();
+  // 2-D C-meshes in local chord units, cached by (section, chord): sections
+  // of equal airfoil and chord (most of a blade) are generated once.
+  std::map<std::pair<std::string, double>, Grid> cache;
+  auto c_mesh = [&](double r) -> const Grid& {
+    const double chord = p.chord.at(r);
+    const SectionBlend bl = p.blend_at(r);
+    const auto key = std::make_pair(fmt::format("{}|{}|{:.12g}", bl.a, bl.b, bl.weight), chord);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    CMeshOptions co;
+    co.wrap = o.wrap;
+    co.normal = o.normal;
+    co.wake_points = o.wake_points;
+    co.farfield_chords = o.farfield_chords * c_ref / chord;  // the same far field for every chord
+    co.wall_spacing = o.wall_spacing * c_ref / chord;
+    co.le_spacing = o.le_spacing;
+    co.te_spacing = o.te_spacing;
+    co.te_treatment = TeTreatment::Close;
+    co.te_closure_chords = o.te_closure_chords;
+    co.wall_bc = o.wall_bc;
+    AirfoilCoordinates sec = p.section(r);
+    try {
+      return cache.emplace(key, make_c_mesh(AirfoilSurface(sec), co)).first->second;
+    } catch (const GridError& e) {
+      throw GridError(fmt::format("blade mesh: section at r = {} ({}): {}", r, sec.name, e.what()));
+    }
+  };
+  std::vector<Grid> sections;
+  sections.reserve(static_cast<std::size_t>(L.nk()));
+  for (int k = 0; k < L.nk(); ++k) {
+    const double r = L.radius[k];
+    Grid s = c_mesh(r);
+    collapse_section(s, L.thickness[k]);
+    const double chord = p.chord.at(r);
+    // Quarter chord to (sweep, droop); nose-up twist about it (transform_section).
+    transform_section(s, chord, p.twist_deg.at(r), 0.25, p.sweep.at(r) - 0.25 * chord, p.droop.at(r));
+    sections.push_back(std::move(s));
+  }
+  Grid g = stack_sections(sections, L.z, o.root_bc);
+  g.blocks[0].name = "blade_ch";
+  const int nk = L.nk(), ni = g.blocks[0].ni;
+  std::vector<BoundaryPatch> out;
+  for (BoundaryPatch q : g.patches) {
+    if (q.face == Face::KMin) {
+      q.family = "root";
+      q.type = o.root_bc;
+    } else if (q.face == Face::KMax) {
+      q.family = "farfield";
+      q.type = BcType::FarField;
+    } else if (q.family == "wall") {
+      const int i0 = q.begin[0], i1 = q.end[0], mid = (ni - 1) / 2;
+      q.begin[1] = L.k_wall_begin;
+      q.end[1] = L.k_wall_end;
+      // Beyond the closed sections: the collapsed j = 0 plane connects the
+      // upper and lower halves, i <-> ni-1-i (as the wake cut does).
+      auto cut = [&](int k0, int k1, const char* family) {
+        BoundaryPatch c;
+        c.block = 0;
+        c.face = Face::JMin;
+        c.begin = {i0, k0};
+        c.end = {mid, k1};
+        c.type = BcType::Connection;
+        c.family = family;
+        c.donor_block = 0;
+        c.donor_face = Face::JMin;
+        c.donor_begin = {i1, k0};
+        c.donor_end = {mid, k1};
+        out.push_back(c);
+        out.push_back(mirror_connection(c));
+      };
+      cut(L.k_wall_end, nk - 1, "tip_cut");
+      if (L.k_wall_begin > 0) cut(0, L.k_wall_begin, "root_cut");
+    }
+    out.push_back(q);
+  }
+  g.patches = std::move(out);
+  if (o.check) {
+    check_boundary_coverage(g);
+    check_cell_volumes(g);
+  }
+  return g;
+}
+
+std::string BladeMeshQuality::summary() const {
+  return fmt::format("{}\nwall spacing (first cell height): min {:.4e} at (i {}, k {}), max {:.4e} at (i {}, k {})",
+                     grid.summary(), wall_spacing_min, wall_spacing_min_at.i, wall_spacing_min_at.k,
+                     wall_spacing_max, wall_spacing_max_at.i, wall_spacing_max_at.k);
+}
+
+BladeMeshQuality blade_mesh_quality(const Grid& grid) {
+  BladeMeshQuality q;
+  q.grid = grid_quality(grid);
+  q.wall_spacing_min = 1e300;
+  q.wall_spacing_max = 0;
+  for (const auto& p : grid.patches) {
+    if (p.family != "wall" || p.face != Face::JMin) continue;
+    const Block& b = grid.blocks[static_cast<std::size_t>(p.block)];
+    for (int k = p.begin[1]; k <= p.end[1]; ++k)
+      for (int i = p.begin[0]; i <= p.end[0]; ++i) {
+        const auto a = b.node(i, 0, k), c = b.node(i, 1, k);
+        const double h = std::hypot(b.x[c] - b.x[a], b.y[c] - b.y[a], b.z[c] - b.z[a]);
+        if (h < q.wall_spacing_min) q.wall_spacing_min = h, q.wall_spacing_min_at = {p.block, i, 0, k};
+        if (h > q.wall_spacing_max) q.wall_spacing_max = h, q.wall_spacing_max_at = {p.block, i, 0, k};
+      }
+  }
+  if (q.wall_spacing_max == 0) q.wall_spacing_min = 0;
+  return q;
+}
+
+std::filesystem::path write_blade_mesh(const std::filesystem::path& dir, const Grid& grid) {
+  std::filesystem::create_directories(dir);
+  write_plot3d_grid(dir / "grid.xyz", grid);
+  return write_vts_grid(dir / "grid.vts", grid);
+}
+
+}  // namespace rotorflow::grid
