@@ -312,3 +312,22 @@ TEST(BladeMesh, CaseFileBlocks) {
   EXPECT_DOUBLE_EQ(planform_from_params(rect, resolve).chord.at(1.0), 0.2);
 }
 
+
+// The thesis's coarse C-H size (Section 3.x: 133 x 43 x 43) on the UH-60A.
+TEST(BladeMesh, Uh60aThesisCoarseSize133x43x43) {
+  const BladePlanform p = read_planform_tables(kData / "uh60a", kData / "airfoils");
+  BladeMeshOptions o;  // defaults: wrap 133, normal 43, span 31, tip_span 12
+  o.farfield_chords = 10;
+  o.wall_spacing = 1e-3;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Grid g = make_blade_ch_mesh(p, o);
+  const double t_make = seconds_since(t0);
+  const BladeMeshQuality q = blade_mesh_quality(g);
+  std::printf("UH-60A %dx%dx%d (%zu cells): made and checked in %.2f s\n%s\n", g.blocks[0].ni, g.blocks[0].nj,
+              g.blocks[0].nk, g.blocks[0].cell_count(), t_make, q.summary().c_str());
+  EXPECT_EQ(g.blocks[0].ni, 133);
+  EXPECT_EQ(g.blocks[0].nj, 43);
+  EXPECT_EQ(g.blocks[0].nk, 43);
+  EXPECT_GT(q.grid.min_volume, 0);
+  EXPECT_NEAR(q.wall_spacing_min, 1e-3 * p.reference_chord(), 0.05e-3 * p.reference_chord());
+}
