@@ -186,6 +186,11 @@ TEST(BladeMesh, Uh60aCoarseMatchesThePlanformAndBlends) {
   EXPECT_NO_THROW(check_cell_volumes(g));
   const BladeSpanLayout L = blade_span_layout(p, o);
   expect_stations_match(g, p, L, 3e-3);
+  // Nose-up twist: at the root (9.8 deg) the LE is above the TE.
+  const Block& blk = g.blocks[0];
+  const int i_le = (blk.ni - 1) / 2, i_te = patch(g, "wall", Face::JMin).begin[0];
+  EXPECT_GT(node(blk, i_le, 0, L.k_root).y - node(blk, i_te, 0, L.k_root).y, 0.15 * p.chord.at(p.root_cutout));
+  EXPECT_NEAR(recover(g, L.k_root).twist_deg, 9.8035, 0.5);
   // The swept tip: the tip quarter chord sits 0.196 m aft of the straight blade's.
   EXPECT_NEAR(recover(g, L.k_tip).x_qc - recover(g, 8).x_qc, 0.19579, 0.01);
   // A plane inside the sc1095 -> sc1094r8 blend: thickness/chord between the
@@ -239,6 +244,22 @@ TEST(BladeMesh, QualityReportAndWriters) {
   ASSERT_EQ(back.blocks.size(), 1u);
   EXPECT_EQ(back.blocks[0].nk, g.blocks[0].nk);
   EXPECT_EQ(back.blocks[0].x, g.blocks[0].x);
+}
+
+TEST(BladeMesh, NonPositiveVolumeIsRefusedNamingBlockAndCell) {
+  Grid g = make_blade_ch_mesh(caradonna_tung_planform(0.2), coarse());
+  Block& b = g.blocks[0];
+  // Push node (30, 1, 5) through the wall.
+  const auto n = b.node(30, 1, 5), w = b.node(30, 0, 5);
+  b.y[n] = b.y[w] - 3 * (b.y[n] - b.y[w]);
+  try {
+    check_cell_volumes(g);
+    ADD_FAILURE() << "no GridError";
+  } catch (const GridError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("non-positive cell volume"), std::string::npos) << m;
+    EXPECT_NE(m.find("block 0 (i, j, k) = (3"), std::string::npos) << m;
+  }
 }
 
 TEST(BladeMesh, HubExtensionAndInviscidRootPlane) {

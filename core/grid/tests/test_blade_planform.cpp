@@ -209,6 +209,5 @@ TEST(BladePlanform, RefusesAirfoilFilesThatDoNotCloseOrSelfIntersect) {
   EXPECT_NE(m2.find("crossed.dat:"), std::string::npos) << m2;
   EXPECT_NE(m2.find("intersects itself"), std::string::npos) << m2;
   // The real files pass.
-  EXPECT_NO_THROW(planform_airfoil("sc1095", kAirfoils));
-  EXPECT_NO_THROW(planform_airfoil("sc1094r8", kAirfoils));
+  for (const char* a : {"sc1095", "sc1094r8", "sc1095r8", "sc1012r8"}) EXPECT_NO_THROW(planform_airfoil(a, kAirfoils)) << a;
 }
