@@ -167,11 +167,13 @@ void collapse_section(Grid& g, double thickness, double decay) {
   }
 }
 
-Grid make_blade_ch_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
-  if (o.wrap % 2 == 0) throw ConfigError(fmt::format("mesh.wrap: {} must be odd (one node on the leading edge)", o.wrap));
-  if (o.root_bc != BcType::Symmetry && o.root_bc != BcType::InviscidWall)
-    throw ConfigError("mesh.root: the root plane is symmetry or inviscid_wall");
-  const BladeSpanLayout L = blade_span_layout(p, o);
+namespace {
+
+// The 2-D section grids of planes [k0, k1] of the layout: C-mesh of the
+// section at the plane's radius, collapsed to its thickness factor, scaled,
+// twisted and offset.
+std::vector<Grid> section_grids(const BladePlanform& p, const BladeMeshOptions& o, const BladeSpanLayout& L, int k0,
+                                int k1) {
   const double c_ref = p.reference_chord();
   // 2-D C-meshes in local chord units, cached by (section, chord): sections
   // of equal airfoil and chord (most of a blade) are generated once.
@@ -200,8 +202,8 @@ Grid make_blade_ch_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
     }
   };
   std::vector<Grid> sections;
-  sections.reserve(static_cast<std::size_t>(L.nk()));
-  for (int k = 0; k < L.nk(); ++k) {
+  sections.reserve(static_cast<std::size_t>(k1 - k0 + 1));
+  for (int k = k0; k <= k1; ++k) {
     const double r = L.radius[k];
     Grid s = c_mesh(r);
     collapse_section(s, L.thickness[k]);
@@ -210,6 +212,21 @@ Grid make_blade_ch_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
     transform_section(s, chord, p.twist_deg.at(r), 0.25, p.sweep.at(r) - 0.25 * chord, p.droop.at(r));
     sections.push_back(std::move(s));
   }
+  return sections;
+}
+
+void check_common_options(const BladeMeshOptions& o) {
+  if (o.wrap % 2 == 0) throw ConfigError(fmt::format("mesh.wrap: {} must be odd (one node on the leading edge)", o.wrap));
+  if (o.root_bc != BcType::Symmetry && o.root_bc != BcType::InviscidWall)
+    throw ConfigError("mesh.root: the root plane is symmetry or inviscid_wall");
+}
+
+}  // namespace
+
+Grid make_blade_ch_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
+  check_common_options(o);
+  const BladeSpanLayout L = blade_span_layout(p, o);
+  const std::vector<Grid> sections = section_grids(p, o, L, 0, L.nk() - 1);
   Grid g = stack_sections(sections, L.z, o.root_bc);
   g.blocks[0].name = "blade_ch";
   const int nk = L.nk(), ni = g.blocks[0].ni;
@@ -285,6 +302,180 @@ std::filesystem::path write_blade_mesh(const std::filesystem::path& dir, const G
   std::filesystem::create_directories(dir);
   write_plot3d_grid(dir / "grid.xyz", grid);
   return write_vts_grid(dir / "grid.vts", grid);
+}
+
+}  // namespace rotorflow::grid
+
+namespace rotorflow::grid {
+
+namespace {
+
+using V3 = std::array<double, 3>;
+
+// Eqs. C.1-C.2 (thesis): rotation of v by theta about the unit axis n with the
+// quaternion q = (cos(theta/2), n sin(theta/2)): (0, v') = q (0, v) conj(q).
+V3 quaternion_rotate(const V3& v, const V3& n, double theta) {
+  struct Q {
+    double s;
+    V3 v;
+  };
+  auto mul = [](const Q& a, const Q& b) {
+    return Q{a.s * b.s - (a.v[0] * b.v[0] + a.v[1] * b.v[1] + a.v[2] * b.v[2]),
+             {a.s * b.v[0] + b.s * a.v[0] + a.v[1] * b.v[2] - a.v[2] * b.v[1],
+              a.s * b.v[1] + b.s * a.v[1] + a.v[2] * b.v[0] - a.v[0] * b.v[2],
+              a.s * b.v[2] + b.s * a.v[2] + a.v[0] * b.v[1] - a.v[1] * b.v[0]}};
+  };
+  const double c = std::cos(0.5 * theta), s = std::sin(0.5 * theta);
+  const Q q{c, {n[0] * s, n[1] * s, n[2] * s}}, qc{c, {-n[0] * s, -n[1] * s, -n[2] * s}};
+  return mul(mul(q, Q{0.0, v}), qc).v;
+}
+
+}  // namespace
+
+Grid make_blade_co_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
+  check_common_options(o);
+  if (o.hub_span != 0) throw ConfigError("mesh.hub_span: the C-O mesh has no inboard extension (use 0)");
+  if (o.tip_span < 2) throw ConfigError(fmt::format("mesh.tip_span: {} fold planes, need >= 2", o.tip_span));
+  if (!(o.co_stretching > 0)) throw ConfigError(fmt::format("mesh.co_stretching: {} must be > 0", o.co_stretching));
+  // The blade planes of the C-H layout (root to tip).
+  BladeMeshOptions ob = o;
+  ob.tip_cap_sections = 1;
+  ob.tip_span = 2;
+  const BladeSpanLayout L = blade_span_layout(p, ob);
+  const std::vector<Grid> sections = section_grids(p, o, L, L.k_root, L.k_tip);
+  std::vector<double> z(L.z.begin() + L.k_root, L.z.begin() + L.k_tip + 1);
+  const Grid ch = stack_sections(sections, z, o.root_bc);
+  const Block& cb = ch.blocks[0];
+  const int ni = cb.ni, nj = cb.nj, kt = cb.nk - 1, nf = o.tip_span, nk = kt + 1 + nf, mid = (ni - 1) / 2;
+  Block b;
+  b.name = "blade_co";
+  b.resize_nodes(ni, nj, nk);
+  for (int k = 0; k <= kt; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const auto s = cb.node(i, j, k), d = b.node(i, j, k);
+        b.x[d] = cb.x[s];
+        b.y[d] = cb.y[s];
+        b.z[d] = cb.z[s];
+      }
+  auto P = [&](int i, int j, int k) {
+    const auto n = b.node(i, j, k);
+    return V3{b.x[n], b.y[n], b.z[n]};
+  };
+  auto set = [&](int i, int j, int k, const V3& v) {
+    const auto n = b.node(i, j, k);
+    b.x[n] = v[0];
+    b.y[n] = v[1];
+    b.z[n] = v[2];
+  };
+  const BoundaryPatch* wall = nullptr;
+  for (const auto& q : ch.patches)
+    if (q.family == "wall" && q.face == Face::JMin) wall = &q;
+  if (!wall) throw GridError("make_blade_co_mesh: no wall patch");
+  const int i_te = wall->begin[0];
+  // Rotation axis: the chord line of the tip plane, LE -> TE (App. C, Step 1).
+  const V3 le = P(mid, 0, kt), te = P(i_te, 0, kt);
+  V3 axis{te[0] - le[0], te[1] - le[1], te[2] - le[2]};
+  const double al = std::hypot(axis[0], axis[1], axis[2]);
+  for (double& a : axis) a /= al;
+  // Angles: dtheta (1 + lambda + ... + lambda^(nf-1)) = pi/2, theta_m = dtheta sum_{i<m} lambda^i.
+  std::vector<double> theta(static_cast<std::size_t>(nf) + 1, 0.0);
+  {
+    double sum = 0, w = 1;
+    for (int m = 0; m < nf; ++m, w *= o.co_stretching) sum += w;
+    const double dth = 0.5 * M_PI / sum;
+    w = 1;
+    for (int m = 1; m <= nf; ++m, w *= o.co_stretching) theta[m] = theta[m - 1] + dth * w;
+    theta[nf] = 0.5 * M_PI;
+  }
+  // Step 1: each node of the tip plane rotates about the chord axis through the
+  // mid point of itself and its mirror ni-1-i: the upper half (i > mid) by
+  // +theta, the lower half by -theta, so both fold outboard (+z) and meet at
+  // theta = pi/2. The component of the half-distance along the axis shrinks
+  // with cos(theta) so the pairs coincide there exactly.
+  for (int m = 1; m <= nf; ++m) {
+    const int k = kt + m;
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const V3 a = P(i, j, kt), c0 = P(ni - 1 - i, j, kt);
+        const V3 c{0.5 * (a[0] + c0[0]), 0.5 * (a[1] + c0[1]), 0.5 * (a[2] + c0[2])};
+        const V3 d{a[0] - c[0], a[1] - c[1], a[2] - c[2]};
+        const double dp = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+        const V3 perp{d[0] - dp * axis[0], d[1] - dp * axis[1], d[2] - dp * axis[2]};
+        const double sgn = i > mid ? 1.0 : (i < mid ? -1.0 : 0.0);
+        const V3 r = quaternion_rotate(perp, axis, sgn * theta[m]);
+        const double f = std::cos(theta[m]);
+        set(i, j, k, {c[0] + r[0] + f * dp * axis[0], c[1] + r[1] + f * dp * axis[1], c[2] + r[2] + f * dp * axis[2]});
+      }
+  }
+  // Step 2, trailing edge: aft of the point of maximum thickness (and in the
+  // wake) every j = const line of a fold plane moves outboard by the span
+  // offset between the maximum-thickness wall node and its own j = 0 node, so
+  // the trailing edge and the wake cut do not collapse onto one line.
+  int i_max = i_te;
+  double t_max = 0;
+  for (int i = i_te; i <= mid; ++i) {
+    const V3 a = P(i, 0, kt), c = P(ni - 1 - i, 0, kt);
+    const double t = std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
+    if (t > t_max) t_max = t, i_max = i;
+  }
+  for (int m = 1; m <= nf; ++m) {
+    const int k = kt + m;
+    const double z_max = P(i_max, 0, k)[2];
+    for (int i = 0; i < i_max; ++i)
+      for (int side = 0; side < 2; ++side) {
+        const int ii = side == 0 ? i : ni - 1 - i;
+        const double shift = z_max - P(ii, 0, k)[2];
+        for (int j = 0; j < nj; ++j) b.z[b.node(ii, j, k)] += shift;
+      }
+  }
+  // Step 2, leading edge: the j lines of the LE node (which Step 1 leaves in
+  // place) are spread between the tip plane and the folded plane's LE
+  // neighbour, linearly in theta.
+  for (int m = 1; m <= nf; ++m) {
+    const int k = kt + m;
+    const double f = theta[m] / (0.5 * M_PI);
+    for (int j = 0; j < nj; ++j) {
+      const V3 a = P(mid, j, kt), c = P(mid - 1, j, kt + nf);
+      set(mid, j, k, {a[0] + f * (c[0] - a[0]), a[1] + f * (c[1] - a[1]), a[2] + f * (c[2] - a[2])});
+    }
+  }
+  // The folded plane: mirror pairs bit-identical.
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < mid; ++i) set(i, j, nk - 1, P(ni - 1 - i, j, nk - 1));
+
+  Grid g;
+  g.blocks.push_back(std::move(b));
+  for (BoundaryPatch q : ch.patches) {
+    if (q.face == Face::KMax) continue;
+    if (q.face != Face::KMin) {
+      q.end[1] = nk - 1;
+      if (q.type == BcType::Connection) {
+        if (q.donor_begin[1] <= q.donor_end[1]) q.donor_end[1] = nk - 1;
+        else q.donor_begin[1] = nk - 1;
+      }
+    }
+    g.patches.push_back(q);
+  }
+  // The folded k = kmax plane connects with itself, i <-> ni-1-i (the O).
+  BoundaryPatch fold;
+  fold.block = 0;
+  fold.face = Face::KMax;
+  fold.begin = {0, 0};
+  fold.end = {mid, nj - 1};
+  fold.type = BcType::Connection;
+  fold.family = "tip_fold";
+  fold.donor_block = 0;
+  fold.donor_face = Face::KMax;
+  fold.donor_begin = {ni - 1, 0};
+  fold.donor_end = {mid, nj - 1};
+  g.patches.push_back(fold);
+  g.patches.push_back(mirror_connection(fold));
+  if (o.check) {
+    check_boundary_coverage(g);
+    check_cell_volumes(g);
+  }
+  return g;
 }
 
 }  // namespace rotorflow::grid

@@ -352,3 +352,38 @@ TEST(BladeMesh, Uh60aThesisCoarseSize133x43x43) {
   EXPECT_GT(q.grid.min_volume, 0);
   EXPECT_NEAR(q.wall_spacing_min, 1e-3 * p.reference_chord(), 0.05e-3 * p.reference_chord());
 }
+
+TEST(BladeMesh, CoMeshFoldsTheTip) {
+  for (const char* which : {"caradonna_tung", "uh60a"}) {
+    const BladePlanform p = std::string(which) == "uh60a"
+                                ? read_planform_tables(kData / "uh60a", kData / "airfoils")
+                                : caradonna_tung_planform(0.2);
+    BladeMeshOptions o = coarse();
+    o.tip_span = 9;
+    const auto t0 = std::chrono::steady_clock::now();
+    Grid g;
+    try {
+      g = make_blade_co_mesh(p, o);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << which << ": " << e.what();
+      continue;
+    }
+    const BladeMeshQuality q = blade_mesh_quality(g);
+    std::printf("C-O %s %dx%dx%d: %.3f s\n%s\n", which, g.blocks[0].ni, g.blocks[0].nj, g.blocks[0].nk,
+                seconds_since(t0), q.summary().c_str());
+    const Block& b = g.blocks[0];
+    EXPECT_EQ(b.nk, 17 + 9);
+    // Folded plane: mirror pairs coincide; the wall closes outboard of R.
+    for (int i = 0; i < b.ni; ++i) {
+      const Pt a = node(b, i, 0, b.nk - 1), c = node(b, b.ni - 1 - i, 0, b.nk - 1);
+      EXPECT_EQ(std::hypot(a.x - c.x, a.y - c.y, a.z - c.z), 0.0);
+    }
+    double zmax = 0;
+    for (int i = 0; i < b.ni; ++i) zmax = std::max(zmax, node(b, i, 0, b.nk - 1).z);
+    EXPECT_GT(zmax, p.radius);
+    EXPECT_LT(zmax, p.radius + 0.1 * p.chord.at(p.radius));  // about half the tip thickness
+    EXPECT_EQ(patch(g, "tip_fold", Face::KMax).type, BcType::Connection);
+    EXPECT_NO_THROW(check_boundary_coverage(g));
+    EXPECT_TRUE(fs::exists(write_blade_mesh(fs::temp_directory_path() / (std::string("rf_blade_co_mesh_") + which), g)));
+  }
+}

@@ -58,6 +58,9 @@ struct BladeMeshOptions {
   // (cap sections included) down to z = hub_radius (planform unit). 0: none.
   int hub_span = 0;
   double hub_radius = 0;
+  // C-O only: ratio lambda of successive fold angles (App. C: dtheta (1 + lambda +
+  // ... ) = pi/2); 1: equal angles.
+  double co_stretching = 1.0;
   bool check = true;  // check_boundary_coverage and check_cell_volumes (false only to inspect)
 };
 
@@ -78,6 +81,21 @@ BladeSpanLayout blade_span_layout(const BladePlanform& planform, const BladeMesh
 // + hub_span)). Throws ConfigError on bad options, GridError if a cell volume
 // is non-positive ("block B (i, j, k)") or a face is not covered exactly once.
 Grid make_blade_ch_mesh(const BladePlanform& planform, const BladeMeshOptions& options);
+
+// C-O mesh (thesis Appendix C): the C-H planes from the root to the tip, then
+// `tip_span` planes that fold the tip plane about its chord line (quaternion
+// rotation, Eqs. C.1-C.2) through the mid point of each node and its mirror
+// ni-1-i, the upper half by +theta and the lower by -theta, theta -> pi/2, so
+// the wall closes as a body of revolution and the last plane (KMax) is folded
+// onto itself; Step 2 of App. C spreads the trailing edge (span shift aft of the
+// maximum thickness) and the leading edge line. One block "blade_co",
+// wrap x normal x (span + tip_span). Patches: wall (JMin airfoil part, all k,
+// the tip cap included), wake_cut, farfield (JMax, IMin, IMax), root (KMin),
+// tip_fold (KMax: Connection i <-> ni-1-i). farfield_span_chords and hub_span are
+// not used (the folded far field is farfield_chords from the tip). Some faces of
+// the fold are degenerate (zero area) where nodes coincide: at the folded plane's
+// LE and on the collapsed LE/wake lines there (Appendix C's singular lines).
+Grid make_blade_co_mesh(const BladePlanform& planform, const BladeMeshOptions& options);
 
 // The collapse applied to a 2-D section grid (chord units, a make_c_mesh
 // C-mesh): on the airfoil part of j = 0 each node i and its mirror ni-1-i move
