@@ -478,4 +478,8 @@ Grid make_blade_co_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
   return g;
 }
 
+Grid make_blade_mesh(const BladePlanform& p, const BladeMeshOptions& o) {
+  return o.topology == BladeTopology::CO ? make_blade_co_mesh(p, o) : make_blade_ch_mesh(p, o);
+}
+
 }  // namespace rotorflow::grid

@@ -46,7 +46,8 @@ BlockSpec blade_mesh_block_spec() {
   b.doc = "blade C-H mesh with a closed tip (stacked hyperbolic C-meshes)";
   b.required = true;
   b.discriminator = "type";
-  b.schema.add_choice("type", {"blade_ch"}, std::string("blade_ch")).with_doc("blade mesh topology (C-H)");
+  b.schema.add_choice("type", {"blade_ch", "blade_co"}, std::string("blade_ch"))
+      .with_doc("blade mesh topology: blade_ch (C-H, collapsed closed tip) or blade_co (C-O, thesis App. C)");
   b.schema.add_choice("wall", {"inviscid", "viscous"}, std::string("inviscid")).with_doc("wall boundary condition");
   const BladeMeshOptions d;
   ParamSchema c;
@@ -78,6 +79,11 @@ BlockSpec blade_mesh_block_spec() {
   c.add_real("te_closure_chords", d.te_closure_chords).range(0.0, 1.0, false, true).with_unit("local chord").with_doc(
       "blunt trailing edges are closed over this aft length first");
   b.variants["blade_ch"] = c;
+  // C-O: the same keys; tip_span counts the fold planes, plus the fold-angle ratio.
+  ParamSchema co = c;
+  co.add_real("co_stretching", 1.0).at_least(0.0, false).with_unit("-").with_doc(
+      "ratio of successive fold angles beyond the tip (thesis App. C lambda; 1: equal angles)");
+  b.variants["blade_co"] = co;
   return b;
 }
 
@@ -111,8 +117,10 @@ BladePlanform planform_from_params(const Params& blade, const PathResolver& reso
 
 BladeMeshOptions blade_mesh_options_from_params(const Params& m) {
   const std::string type = m.has("type") ? m.text("type") : "blade_ch";
-  if (type != "blade_ch") throw ConfigError(fmt::format("mesh.type: '{}' is not blade_ch", type));
+  if (type != "blade_ch" && type != "blade_co")
+    throw ConfigError(fmt::format("mesh.type: '{}' is not blade_ch or blade_co", type));
   BladeMeshOptions o;
+  o.topology = type == "blade_co" ? BladeTopology::CO : BladeTopology::CH;
   auto get_int = [&](const char* k, int& v) {
     if (m.has(k)) v = static_cast<int>(m.integer(k));
   };
@@ -135,6 +143,7 @@ BladeMeshOptions blade_mesh_options_from_params(const Params& m) {
   get_real("root_spacing", o.root_spacing);
   get_real("tip_spacing", o.tip_spacing);
   get_real("te_closure_chords", o.te_closure_chords);
+  get_real("co_stretching", o.co_stretching);
   if (m.has("wall")) o.wall_bc = m.text("wall") == "viscous" ? BcType::ViscousWall : BcType::InviscidWall;
   if (m.has("root")) o.root_bc = m.text("root") == "inviscid_wall" ? BcType::InviscidWall : BcType::Symmetry;
   return o;

@@ -319,6 +319,13 @@ TEST(BladeMesh, CaseFileBlocks) {
   EXPECT_EQ(o.root_bc, BcType::InviscidWall);
   EXPECT_EQ(o.wall_bc, BcType::ViscousWall);
   EXPECT_THROW(apply(blade_mesh_block_spec(), "blade_ch", "type blade_ch; spann 3"), ConfigError);
+  EXPECT_EQ(o.topology, BladeTopology::CH);
+  const BladeMeshOptions co = blade_mesh_options_from_params(
+      apply(blade_mesh_block_spec(), "blade_co", "type blade_co; wrap 65; tip_span 9; co_stretching 1.2"));
+  EXPECT_EQ(co.topology, BladeTopology::CO);
+  EXPECT_EQ(co.tip_span, 9);
+  EXPECT_DOUBLE_EQ(co.co_stretching, 1.2);
+  EXPECT_THROW(apply(blade_mesh_block_spec(), "blade_ch", "type blade_ch; co_stretching 1.2"), ConfigError);
   const PathResolver resolve = [](const std::string& s) { return kData / s; };
   const Params uh = apply(blade_block_spec(), "uh60a", "planform uh60a; tables uh60a");
   const BladePlanform p = planform_from_params(uh, resolve);
@@ -385,5 +392,28 @@ TEST(BladeMesh, CoMeshFoldsTheTip) {
     EXPECT_EQ(patch(g, "tip_fold", Face::KMax).type, BcType::Connection);
     EXPECT_NO_THROW(check_boundary_coverage(g));
     EXPECT_TRUE(fs::exists(write_blade_mesh(fs::temp_directory_path() / (std::string("rf_blade_co_mesh_") + which), g)));
+  }
+}
+
+// The thesis's fine sizes (217 x 71 x 61, C-H and C-O) on the UH-60A: valid.
+TEST(BladeMesh, Uh60aThesisFineSizes217x71x61) {
+  const BladePlanform p = read_planform_tables(kData / "uh60a", kData / "airfoils");
+  BladeMeshOptions o;
+  o.wrap = 217;
+  o.normal = 71;
+  o.span = 43;
+  o.tip_span = 18;
+  o.farfield_chords = 10;
+  o.wall_spacing = 1e-3;
+  for (BladeTopology t : {BladeTopology::CH, BladeTopology::CO}) {
+    o.topology = t;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Grid g = make_blade_mesh(p, o);
+    const double s = seconds_since(t0);
+    const BladeMeshQuality q = blade_mesh_quality(g);
+    std::printf("UH-60A %s %dx%dx%d: made and checked in %.2f s\n%s\n", t == BladeTopology::CH ? "C-H" : "C-O",
+                g.blocks[0].ni, g.blocks[0].nj, g.blocks[0].nk, s, q.summary().c_str());
+    EXPECT_EQ(g.blocks[0].nk, 61);
+    EXPECT_GT(q.grid.min_volume, 0);
   }
 }

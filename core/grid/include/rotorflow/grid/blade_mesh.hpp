@@ -35,7 +35,10 @@
 
 namespace rotorflow::grid {
 
+enum class BladeTopology { CH, CO };
+
 struct BladeMeshOptions {
+  BladeTopology topology = BladeTopology::CH;  // make_blade_mesh dispatches on it
   int wrap = 133;     // nodes in i (odd: one node on the LE, the tip cut folds there)
   int normal = 43;    // nodes in j
   int span = 31;      // nodes on the blade, root cut-out to tip, both included
@@ -96,6 +99,9 @@ Grid make_blade_ch_mesh(const BladePlanform& planform, const BladeMeshOptions& o
 // the fold are degenerate (zero area) where nodes coincide: at the folded plane's
 // LE and on the collapsed LE/wake lines there (Appendix C's singular lines).
 Grid make_blade_co_mesh(const BladePlanform& planform, const BladeMeshOptions& options);
+
+// make_blade_ch_mesh or make_blade_co_mesh by options.topology.
+Grid make_blade_mesh(const BladePlanform& planform, const BladeMeshOptions& options);
 
 // The collapse applied to a 2-D section grid (chord units, a make_c_mesh
 // C-mesh): on the airfoil part of j = 0 each node i and its mirror ni-1-i move
