@@ -169,6 +169,39 @@ void collapse_section(Grid& g, double thickness, double decay) {
 
 namespace {
 
+// Scales a section grid (chord units) by `chord` with its quarter chord at the
+// origin and blends its outer part into the reference section's (scaled by
+// c_ref alike): weight beta = 0 out to 10 % of each j line's arc length, then
+// a smoothstep to 1 at the far field. The hyperbolic march distributes the
+// outer nodes differently for different airfoils (a 0.6 m jump at the UH-60A
+// sc1095 -> sc1094r8 blend, 67 deg skew there); with the blend every plane has
+// the same far field before twist and offsets.
+void blend_outer_layers(Grid& g, double chord, const Grid& ref, double c_ref) {
+  Block& b = g.blocks.at(0);
+  const Block& rb = ref.blocks.at(0);
+  if (rb.ni != b.ni || rb.nj != b.nj || rb.nk != b.nk)
+    throw GridError("blade mesh: the reference section grid differs in size");
+  const double u0 = 0.1;
+  std::vector<double> arc(static_cast<std::size_t>(b.nj));
+  for (int i = 0; i < b.ni; ++i) {
+    arc[0] = 0;
+    for (int j = 1; j < b.nj; ++j) {
+      const auto a = b.node(i, j - 1, 0), c = b.node(i, j, 0);
+      arc[j] = arc[j - 1] + std::hypot(b.x[c] - b.x[a], b.y[c] - b.y[a]);
+    }
+    for (int j = 0; j < b.nj; ++j) {
+      const double u = std::clamp((arc[j] / arc.back() - u0) / (1 - u0), 0.0, 1.0), beta = u * u * (3 - 2 * u);
+      for (int k = 0; k < b.nk; ++k) {
+        const auto n = b.node(i, j, k);
+        const double ox = (b.x[n] - 0.25) * chord, oy = b.y[n] * chord;
+        const double rx = (rb.x[n] - 0.25) * c_ref, ry = rb.y[n] * c_ref;
+        b.x[n] = (1 - beta) * ox + beta * rx;
+        b.y[n] = (1 - beta) * oy + beta * ry;
+      }
+    }
+  }
+}
+
 // The 2-D section grids of planes [k0, k1] of the layout: C-mesh of the
 // section at the plane's radius, collapsed to its thickness factor, scaled,
 // twisted and offset.
@@ -203,13 +236,21 @@ std::vector<Grid> section_grids(const BladePlanform& p, const BladeMeshOptions& 
   };
   std::vector<Grid> sections;
   sections.reserve(static_cast<std::size_t>(k1 - k0 + 1));
+  // The reference section (0.75 R, chord c_ref) whose outer layers every plane
+  // takes over (std::map references stay valid as the cache grows).
+  const Grid* ref = o.farfield_blend ? &c_mesh(0.75 * p.radius) : nullptr;
   for (int k = k0; k <= k1; ++k) {
     const double r = L.radius[k];
     Grid s = c_mesh(r);
     collapse_section(s, L.thickness[k]);
     const double chord = p.chord.at(r);
-    // Quarter chord to (sweep, droop); nose-up twist about it (transform_section).
-    transform_section(s, chord, p.twist_deg.at(r), 0.25, p.sweep.at(r) - 0.25 * chord, p.droop.at(r));
+    if (ref) {
+      blend_outer_layers(s, chord, *ref, c_ref);  // absolute units, quarter chord at the origin
+      transform_section(s, 1.0, p.twist_deg.at(r), 0.0, p.sweep.at(r), p.droop.at(r));
+    } else {
+      // Quarter chord to (sweep, droop); nose-up twist about it (transform_section).
+      transform_section(s, chord, p.twist_deg.at(r), 0.25, p.sweep.at(r) - 0.25 * chord, p.droop.at(r));
+    }
     sections.push_back(std::move(s));
   }
   return sections;

@@ -78,6 +78,9 @@ BlockSpec blade_mesh_block_spec() {
       "sections beyond the tip over which the thickness goes to zero (elliptic cap)");
   c.add_real("te_closure_chords", d.te_closure_chords).range(0.0, 1.0, false, true).with_unit("local chord").with_doc(
       "blunt trailing edges are closed over this aft length first");
+  c.add_bool("farfield_blend", true).with_doc(
+      "blend each plane's outer layers (beyond 10 % of the j-line length) into the 0.75 R section's, so all planes "
+      "share one far field before twist and offsets");
   b.variants["blade_ch"] = c;
   // C-O: the same keys; tip_span counts the fold planes, plus the fold-angle ratio.
   ParamSchema co = c;
@@ -144,6 +147,7 @@ BladeMeshOptions blade_mesh_options_from_params(const Params& m) {
   get_real("tip_spacing", o.tip_spacing);
   get_real("te_closure_chords", o.te_closure_chords);
   get_real("co_stretching", o.co_stretching);
+  if (m.has("farfield_blend")) o.farfield_blend = m.flag("farfield_blend");
   if (m.has("wall")) o.wall_bc = m.text("wall") == "viscous" ? BcType::ViscousWall : BcType::InviscidWall;
   if (m.has("root")) o.root_bc = m.text("root") == "inviscid_wall" ? BcType::InviscidWall : BcType::Symmetry;
   return o;

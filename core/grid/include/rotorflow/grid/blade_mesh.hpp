@@ -56,6 +56,11 @@ struct BladeMeshOptions {
   // the collapsed tip needs the upper and lower wall nodes to pair up.
   double te_closure_chords = 0.2;
   BcType wall_bc = BcType::InviscidWall;
+  // Blend every plane's outer layers (beyond 10 % of the j-line length) into
+  // those of the 0.75 R section, so all planes share one far field before twist
+  // and offsets (the hyperbolic march places the outer nodes differently for
+  // different airfoils and chords). false: each plane keeps its own C-mesh.
+  bool farfield_blend = true;
   BcType root_bc = BcType::Symmetry;  // Symmetry or InviscidWall
   // Inboard extension to the hub: hub_span nodes inboard of the root cut-out
   // (cap sections included) down to z = hub_radius (planform unit). 0: none.
