@@ -53,8 +53,8 @@ struct BladePlanform {
   // blend point by point.
   std::map<std::string, AirfoilCoordinates> airfoils;
 
-  // The section at radius r: chord units, LE at (0, 0)... as resample_section
-  // gives it (lower TE -> LE -> upper TE), blended between neighbouring stations.
+  // The section at radius r in chord units, resampled (lower TE -> LE -> upper
+  // TE, LE at x = 0), blended between neighbouring stations of different airfoils.
   SectionBlend blend_at(double r) const;
   AirfoilCoordinates section(double r) const;
   // Reference chord: the chord at 0.75 R (used for far-field distances in chords).
