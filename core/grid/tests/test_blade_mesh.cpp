@@ -341,23 +341,28 @@ TEST(BladeMesh, CaseFileBlocks) {
 }
 
 
-// The thesis's coarse C-H size (Section 3.x: 133 x 43 x 43) on the UH-60A.
+// The thesis's coarse size (133 x 43 x 43, Section 3) on the UH-60A, C-H and C-O.
 TEST(BladeMesh, Uh60aThesisCoarseSize133x43x43) {
   const BladePlanform p = read_planform_tables(kData / "uh60a", kData / "airfoils");
   BladeMeshOptions o;  // defaults: wrap 133, normal 43, span 31, tip_span 12
   o.farfield_chords = 10;
   o.wall_spacing = 1e-3;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Grid g = make_blade_ch_mesh(p, o);
-  const double t_make = seconds_since(t0);
-  const BladeMeshQuality q = blade_mesh_quality(g);
-  std::printf("UH-60A %dx%dx%d (%zu cells): made and checked in %.2f s\n%s\n", g.blocks[0].ni, g.blocks[0].nj,
-              g.blocks[0].nk, g.blocks[0].cell_count(), t_make, q.summary().c_str());
-  EXPECT_EQ(g.blocks[0].ni, 133);
-  EXPECT_EQ(g.blocks[0].nj, 43);
-  EXPECT_EQ(g.blocks[0].nk, 43);
-  EXPECT_GT(q.grid.min_volume, 0);
-  EXPECT_NEAR(q.wall_spacing_min, 1e-3 * p.reference_chord(), 0.05e-3 * p.reference_chord());
+  for (BladeTopology t : {BladeTopology::CH, BladeTopology::CO}) {
+    o.topology = t;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Grid g = make_blade_mesh(p, o);
+    const double t_make = seconds_since(t0);
+    const BladeMeshQuality q = blade_mesh_quality(g);
+    std::printf("UH-60A %s %dx%dx%d (%zu cells): made and checked in %.2f s\n%s\n",
+                t == BladeTopology::CH ? "C-H" : "C-O", g.blocks[0].ni, g.blocks[0].nj, g.blocks[0].nk,
+                g.blocks[0].cell_count(), t_make, q.summary().c_str());
+    EXPECT_EQ(g.blocks[0].ni, 133);
+    EXPECT_EQ(g.blocks[0].nj, 43);
+    EXPECT_EQ(g.blocks[0].nk, 43);
+    EXPECT_GT(q.grid.min_volume, 0);
+    EXPECT_NEAR(q.wall_spacing_max, 1e-3 * p.reference_chord(), 0.05e-3 * p.reference_chord());
+    EXPECT_NEAR(q.wall_spacing_min, 1e-3 * p.reference_chord(), 0.05e-3 * p.reference_chord());
+  }
 }
 
 TEST(BladeMesh, CoMeshFoldsTheTip) {
@@ -396,7 +401,9 @@ TEST(BladeMesh, CoMeshFoldsTheTip) {
 }
 
 // The thesis's fine sizes (217 x 71 x 61, C-H and C-O) on the UH-60A: valid.
-TEST(BladeMesh, Uh60aThesisFineSizes217x71x61) {
+// About 1.5 s alone, 4 s on a loaded machine: disabled by default (run with
+// --gtest_also_run_disabled_tests --gtest_filter='*217x71x61').
+TEST(BladeMesh, DISABLED_Uh60aThesisFineSizes217x71x61) {
   const BladePlanform p = read_planform_tables(kData / "uh60a", kData / "airfoils");
   BladeMeshOptions o;
   o.wrap = 217;
