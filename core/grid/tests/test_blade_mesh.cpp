@@ -78,15 +78,21 @@ Station expected(const BladePlanform& p, double r) {
 }
 
 void expect_stations_match(const Grid& g, const BladePlanform& p, const BladeSpanLayout& L, double tol_chord) {
+  double worst_c = 0, worst_t = 0, worst_q = 0;
   for (int k = L.k_root; k <= L.k_tip; ++k) {
     const Station m = recover(g, k), e = expected(p, L.radius[k]);
     const double c = p.chord.at(L.radius[k]);
+    worst_c = std::max(worst_c, std::abs(m.chord - e.chord) / c);
+    worst_t = std::max(worst_t, std::abs(m.twist_deg - e.twist_deg));
+    worst_q = std::max({worst_q, std::abs(m.x_qc - e.x_qc) / c, std::abs(m.y_qc - e.y_qc) / c});
     EXPECT_NEAR(m.chord, e.chord, tol_chord * c) << "k " << k;
-    EXPECT_NEAR(m.twist_deg, e.twist_deg, 0.05) << "k " << k;
+    EXPECT_NEAR(m.twist_deg, e.twist_deg, 1e-4) << "k " << k;
     EXPECT_NEAR(m.x_qc, e.x_qc, tol_chord * c) << "k " << k;
     EXPECT_NEAR(m.y_qc, e.y_qc, tol_chord * c) << "k " << k;
     EXPECT_NEAR(node(g.blocks[0], 0, 0, k).z, L.z[k], 1e-12);
   }
+  std::printf("%s: stations recovered from the wall: chord %.2e c, twist %.2e deg, quarter chord %.2e c\n",
+              p.name.c_str(), worst_c, worst_t, worst_q);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -124,7 +130,7 @@ TEST(BladeMesh, CaradonnaTungCoarseIsValidInTheRotorFrame) {
     EXPECT_GT(node(b, (le + b.ni - te) / 2, 0, k).y, 0.01);  // upper surface, mid chord
     EXPECT_LT(node(b, (le + te) / 2, 0, k).y, -0.01);        // lower surface
   }
-  expect_stations_match(g, p, L, 2e-3);
+  expect_stations_match(g, p, L, 1e-6);
   // Patches.
   EXPECT_EQ(patch(g, "root", Face::KMin).type, BcType::Symmetry);
   EXPECT_EQ(patch(g, "farfield", Face::KMax).type, BcType::FarField);
@@ -185,7 +191,7 @@ TEST(BladeMesh, Uh60aCoarseMatchesThePlanformAndBlends) {
   EXPECT_NO_THROW(check_boundary_coverage(g));
   EXPECT_NO_THROW(check_cell_volumes(g));
   const BladeSpanLayout L = blade_span_layout(p, o);
-  expect_stations_match(g, p, L, 3e-3);
+  expect_stations_match(g, p, L, 1e-6);
   // Nose-up twist: at the root (9.8 deg) the LE is above the TE.
   const Block& blk = g.blocks[0];
   const int i_le = (blk.ni - 1) / 2, i_te = patch(g, "wall", Face::JMin).begin[0];
