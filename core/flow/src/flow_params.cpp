@@ -8,13 +8,8 @@
 
 namespace rotorflow::flow {
 
-ParamSchema flow_schema() {
-  ParamSchema s;
-  s.add_real("mach").make_required().range(0, 5, false, true).with_unit("-").with_doc("free-stream Mach number");
-  s.add_real("alpha_deg", 0.0).range(-90, 90).with_unit("deg").with_doc("angle of attack");
+void add_gas_and_viscous_keys(ParamSchema& s) {
   s.add_real("gamma", 1.4).range(1, 2, false, true).with_unit("-").with_doc("ratio of specific heats");
-  s.add_bool("farfield_vortex", false)
-      .with_doc("point-vortex correction of the far-field state (2-D lifting airfoils)");
   s.add_choice("wall_pressure", {"flux", "extrapolated"}, "flux")
       .with_doc("wall pressure of forces and Cp: the scheme's wall flux (consistent with the discrete momentum "
                 "balance) or the first two cells' pressure extrapolated to the wall");
@@ -22,12 +17,10 @@ ParamSchema flow_schema() {
       .with_doc("inviscid-wall ghost cells: mirror images of the first two cells, or mirror_linear: normal "
                 "velocity mirrored, density, pressure and tangential velocity continued linearly across the "
                 "wall (MUSCL keeps the first cell second order in the wall-normal direction)");
-  s.add_real("x_ref", 0.25).with_unit("chord").with_doc("moment reference point x (quarter chord)");
-  s.add_real("y_ref", 0.0).with_unit("chord").with_doc("moment reference point y");
   // Viscous flow (thin-layer Navier-Stokes, issue 4): given reynolds, the run is viscous.
   s.add_real("reynolds").range(0, 1e10, false, true).with_unit("-")
-      .with_doc("Reynolds number per unit grid length (per chord), based on V_inf; given: viscous "
-                "(thin-layer Navier-Stokes) run, no-slip walls; absent: Euler");
+      .with_doc("Reynolds number per unit grid length (per chord), based on the reference speed (V_inf; a "
+                "rotor: the tip speed); given: viscous (thin-layer Navier-Stokes) run, no-slip walls; absent: Euler");
   s.add_real("temperature_k", 288.15).range(0, 5000, false, true).with_unit("K")
       .with_doc("free-stream static temperature (Sutherland's law; TMR: 540 R = 300 K)");
   s.add_real("prandtl", 0.72).range(0, 100, false, true).with_unit("-").with_doc("laminar Prandtl number");
@@ -37,6 +30,32 @@ ParamSchema flow_schema() {
       .with_doc("no-slip wall temperature; 0: adiabatic walls");
   s.add_choice("viscous_direction", {"auto", "i", "j", "k"}, "auto")
       .with_doc("thin-layer grid direction; auto: normal to each block's no-slip walls (j without walls)");
+}
+
+void gas_and_viscous_from(const Params& fp, FlowConditions& fc) {
+  fc.gamma = fp.real("gamma");
+  if (fp.text("wall_pressure") == "extrapolated") fc.wall_pressure = FlowConditions::WallPressure::Extrapolated;
+  if (fp.text("slip_wall") == "mirror_linear") fc.wall = FlowConditions::Wall::MirrorLinear;
+  if (fp.has("reynolds")) {
+    fc.viscous.reynolds = fp.real("reynolds");
+    fc.viscous.temperature_k = fp.real("temperature_k");
+    fc.viscous.prandtl = fp.real("prandtl");
+    fc.viscous.prandtl_turbulent = fp.real("prandtl_turbulent");
+    fc.viscous.wall_temperature_k = fp.real("wall_temperature_k");
+    const std::string& vd = fp.text("viscous_direction");
+    fc.viscous.direction = vd == "i" ? 0 : vd == "j" ? 1 : vd == "k" ? 2 : -1;
+  }
+}
+
+ParamSchema flow_schema() {
+  ParamSchema s;
+  s.add_real("mach").make_required().range(0, 5, false, true).with_unit("-").with_doc("free-stream Mach number");
+  s.add_real("alpha_deg", 0.0).range(-90, 90).with_unit("deg").with_doc("angle of attack");
+  s.add_bool("farfield_vortex", false)
+      .with_doc("point-vortex correction of the far-field state (2-D lifting airfoils)");
+  s.add_real("x_ref", 0.25).with_unit("chord").with_doc("moment reference point x (quarter chord)");
+  s.add_real("y_ref", 0.0).with_unit("chord").with_doc("moment reference point y");
+  add_gas_and_viscous_keys(s);
   s.add_real("ref_length", 1.0).range(0, 1e6, false, true).with_unit("grid units")
       .with_doc("reference length of the force coefficients (chord; the TMR flat plate: 2)");
   return s;
@@ -99,22 +118,11 @@ FlowConditions flow_conditions_from(const Params& fp) {
   // (airfoil_table: mach and alpha_deg are set per point, not in the block.)
   if (fp.has("mach")) fc.mach = fp.real("mach");
   if (fp.has("alpha_deg")) fc.alpha_deg = fp.real("alpha_deg");
-  fc.gamma = fp.real("gamma");
   fc.farfield_vortex = fp.flag("farfield_vortex");
   fc.x_ref = fp.real("x_ref");
-  if (fp.text("wall_pressure") == "extrapolated") fc.wall_pressure = FlowConditions::WallPressure::Extrapolated;
-  if (fp.text("slip_wall") == "mirror_linear") fc.wall = FlowConditions::Wall::MirrorLinear;
   fc.y_ref = fp.real("y_ref");
   fc.chord = fp.real("ref_length");
-  if (fp.has("reynolds")) {
-    fc.viscous.reynolds = fp.real("reynolds");
-    fc.viscous.temperature_k = fp.real("temperature_k");
-    fc.viscous.prandtl = fp.real("prandtl");
-    fc.viscous.prandtl_turbulent = fp.real("prandtl_turbulent");
-    fc.viscous.wall_temperature_k = fp.real("wall_temperature_k");
-    const std::string& vd = fp.text("viscous_direction");
-    fc.viscous.direction = vd == "i" ? 0 : vd == "j" ? 1 : vd == "k" ? 2 : -1;
-  }
+  gas_and_viscous_from(fp, fc);
   return fc;
 }
 

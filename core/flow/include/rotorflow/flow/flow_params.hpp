@@ -14,6 +14,12 @@ ParamSchema flow_schema();
 ParamSchema solver_schema();
 ParamSchema output_schema();
 
+// The gas, slip-wall and viscous keys of a `flow` block (gamma, wall_pressure,
+// slip_wall, reynolds and the viscous settings), shared by the case kinds whose
+// free stream is described differently (the rotor's tip Mach number).
+void add_gas_and_viscous_keys(ParamSchema& schema);
+void gas_and_viscous_from(const Params& flow, FlowConditions& conditions);
+
 // `flow` block -> free-stream, wall and viscous conditions. flow.reynolds
 // present: a viscous run (thin-layer Navier-Stokes); absent: Euler.
 FlowConditions flow_conditions_from(const Params& flow);

@@ -1,0 +1,274 @@
+// The `rotor_cfd` case kind: its blocks, the blade grid in the rotor's
+// position, and the hover run in the rotating frame through a FlowSession.
+#include "rotorflow/rotor_cfd/rotor_cfd_case.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <tbb/task_arena.h>
+
+#include "rotorflow/core/output.hpp"
+#include "rotorflow/flow/flow_outputs.hpp"
+#include "rotorflow/flow/flow_params.hpp"
+#include "rotorflow/flow/flow_session.hpp"
+#include "rotorflow/grid/blade_mesh.hpp"
+#include "rotorflow/grid/blade_mesh_params.hpp"
+#include "rotorflow/rotor_cfd/blade_sections.hpp"
+#include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/flux_scheme.hpp"
+#include "rotorflow/sdk/turbulence_model.hpp"
+
+namespace rotorflow {
+namespace rotor_cfd {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+ParamSchema rotor_schema() {
+  ParamSchema s;
+  s.add_int("blades", 2).range(1, 20).with_doc("number of blades (identical; CT and CQ count all of them)");
+  s.add_real("collective_deg", 0.0).range(-30, 40).with_unit("deg")
+      .with_doc("collective pitch theta_0, nose-up about the blade's pitch axis (the z axis through the "
+                "quarter chord of the untwisted, unswept section); the planform's twist adds to it");
+  return s;
+}
+
+ParamSchema rotor_flow_schema() {
+  ParamSchema s;
+  s.add_real("tip_mach").make_required().range(0, 2, false, true).with_unit("-")
+      .with_doc("tip Mach number Omega R / a_inf (hover: the free stream is at rest)");
+  flow::add_gas_and_viscous_keys(s);
+  return s;
+}
+
+ParamSchema rotor_output_schema() {
+  ParamSchema s = flow::output_schema();
+  s.add_real_list("stations", std::vector<double>{0.50, 0.68, 0.80, 0.89, 0.96}).with_unit("r/R")
+      .with_doc("radial stations of sections.csv and airloads.csv (between the first and last spanwise strip "
+                "centres of the mesh)");
+  return s;
+}
+
+// The blade grid in solver units (the reference chord, the chord at 0.75 R)
+// at the collective pitch: every node rotated nose-up about the z axis.
+struct BladeGrid {
+  grid::Grid grid;
+  double radius = 0.0;  // R, reference chords
+  double chord = 1.0;   // reference chord, reference chords
+  double chord_m = 0.0;
+};
+BladeGrid blade_grid(const Case& c, Progress& progress, bool viscous) {
+  const grid::BladePlanform planform =
+      grid::planform_from_params(c.params("blade"), [&](const std::string& p) { return c.resolve_path(p); });
+  grid::BladeMeshOptions options = grid::blade_mesh_options_from_params(c.params("mesh"));
+  options.wall_bc = viscous ? grid::BcType::ViscousWall : grid::BcType::InviscidWall;
+  BladeGrid b;
+  b.grid = grid::make_blade_mesh(planform, options);
+  // In the rotating frame the root end plane (z = r_root) is not a surface of
+  // revolution: its points at chordwise distance x move along z at omega x,
+  // up to ~0.7 a_inf at the far field of a model rotor. A symmetry or slip
+  // plane would push that much air through the domain; a characteristic far
+  // field (air at rest, relative to the moving face) lets it pass.
+  for (auto& p : b.grid.patches)
+    if (p.family == "root") p.type = grid::BcType::FarField;
+  progress.message(grid::blade_mesh_quality(b.grid).summary());
+  b.chord_m = planform.reference_chord();
+  b.radius = planform.radius / b.chord_m;
+  const double theta = c.params("rotor").real("collective_deg") * kDeg;
+  const double cs = std::cos(theta), sn = std::sin(theta);
+  for (auto& blk : b.grid.blocks)
+    for (std::size_t n = 0; n < blk.node_count(); ++n) {
+      const double x = blk.x[n] / b.chord_m, y = blk.y[n] / b.chord_m;
+      // Nose-up (leading edge at -x towards +y): rotation by -theta about +z.
+      blk.x[n] = cs * x + sn * y;
+      blk.y[n] = -sn * x + cs * y;
+      blk.z[n] /= b.chord_m;
+    }
+  return b;
+}
+
+void write_sections(const std::filesystem::path& file, const BladeSections& sections,
+                    const std::vector<flow::SurfacePoint>& surface, const std::vector<double>& stations_r_R,
+                    double radius, const std::string& what) {
+  std::ofstream out(file);
+  if (!out) throw IoError(fmt::format("{}: cannot write", file.string()));
+  out << "r_R,x_c,surface,cp\n";
+  for (double s : stations_r_R) {
+    // surface() is on the tip speed; the experiment's Cp is on the local
+    // speed Omega r: cp_local = cp_tip / (r/R)^2.
+    for (const SectionPressure& p : sections.pressures(s * radius, surface, what))
+      out << fmt::format("{},{:.8g},{},{:.8g}\n", s, p.x_c, p.upper ? "upper" : "lower", p.cp / (s * s));
+  }
+  if (!out) throw IoError(fmt::format("{}: write failed", file.string()));
+}
+
+}  // namespace
+
+CaseKind rotor_cfd_case_kind() {
+  CaseKind k;
+  k.name = "rotor_cfd";
+  k.doc = "3-D Euler or thin-layer Navier-Stokes flow around a rotor blade on a C-H / C-O blade mesh from its "
+          "planform (thesis Sections 2.2.4-2.2.7, 3.3, App. C): hover as a steady problem in the rotating blade "
+          "frame; CT, CQ, figure of merit, sectional airloads and surface pressures at output.stations";
+  BlockSpec blade = grid::blade_block_spec();
+  blade.required = true;
+  k.blocks.push_back(blade);
+  BlockSpec mesh = grid::blade_mesh_block_spec();
+  k.blocks.push_back(mesh);
+  BlockSpec rotor;
+  rotor.name = "rotor";
+  rotor.doc = "blade count and controls";
+  rotor.schema = rotor_schema();
+  k.blocks.push_back(rotor);
+  BlockSpec flow;
+  flow.name = "flow";
+  flow.doc = "rotor conditions (rho_inf = 1, a_inf = 1, p_inf = 1/gamma; lengths in reference chords, the chord at "
+             "0.75 R)";
+  flow.required = true;
+  flow.schema = rotor_flow_schema();
+  k.blocks.push_back(flow);
+  BlockSpec flux;
+  flux.name = "flux";
+  flux.doc = "inviscid numerical flux";
+  flux.plugin_kind = FluxScheme::kKind;
+  flux.default_plugin = "roe";
+  k.blocks.push_back(flux);
+  BlockSpec turb;
+  turb.name = "turbulence";
+  turb.doc = "turbulence model (none for Euler)";
+  turb.plugin_kind = "turbulence";
+  turb.default_plugin = "none";
+  k.blocks.push_back(turb);
+  BlockSpec solver;
+  solver.name = "solver";
+  solver.doc = "implicit solver (LU-SGS, Eqs. 2.16-2.17); hover: mode steady";
+  solver.schema = flow::solver_schema();
+  k.blocks.push_back(solver);
+  BlockSpec output;
+  output.name = "output";
+  output.doc = "outputs and checkpoints";
+  output.schema = rotor_output_schema();
+  k.blocks.push_back(output);
+  k.validate = [](const Case& c) {
+    for (double s : c.params("output").reals("stations"))
+      if (!(s > 0.0 && s < 1.0))
+        throw ConfigError(fmt::format("{}: output.stations: {} is not inside the blade (0 < r/R < 1)", c.file, s));
+    if (c.params("solver").text("mode") != "steady")
+      throw ConfigError(fmt::format("{}: solver.mode: expected steady (hover in the rotating frame); forward "
+                                    "flight (time-accurate, solver.revolutions) is not built yet",
+                                    c.file));
+  };
+  k.run = run_rotor_cfd;
+  k.restartable = true;
+  return k;
+}
+
+RunStatus run_rotor_cfd(RunContext& ctx) {
+  const Case& c = ctx.c;
+  const Params& fp = c.params("flow");
+  const bool viscous = fp.has("reynolds");
+  const std::string turb_plugin = c.has("turbulence") ? c.block("turbulence").plugin : std::string("none");
+  if (!viscous && turb_plugin != "none")
+    throw ConfigError(fmt::format("{}: turbulence (plugin {}) needs a viscous run: give flow.reynolds", c.file,
+                                  turb_plugin));
+  flow::FlowModels models;
+  models.flux = c.create<FluxScheme>(ctx.registry, "flux");
+  if (viscous) models.turbulence = c.create<TurbulenceModel>(ctx.registry, "turbulence");
+  const BladeGrid bg = blade_grid(c, ctx.progress, viscous);
+  const Params& rp = c.params("rotor");
+  const int blades = static_cast<int>(rp.integer("blades"));
+  const double tip_mach = fp.real("tip_mach");
+
+  flow::FlowConditions fc;
+  fc.mach = 0.0;  // hover: the air at rest
+  fc.reference_mach = tip_mach;
+  fc.chord = 1.0;
+  fc.x_ref = 0.0;
+  fc.y_ref = 0.0;
+  flow::gas_and_viscous_from(fp, fc);
+  const int threads = ctx.threads > 0 ? ctx.threads : tbb::this_task_arena::max_concurrency();
+  const Params& sp = c.params("solver");
+  flow::FlowSession session(bg.grid, fc, std::move(models), flow::session_options_from(sp, threads));
+  // Rotation about -y (the blade moves towards its leading edge, -x; thrust +y).
+  motion::RotatingFrame frame;
+  const double omega = tip_mach / bg.radius;
+  frame.omega = {0.0, -omega, 0.0};
+  session.solver().set_rotating_frame(bg.grid, frame);
+  const Params& op = c.params("output");
+  const flow::SteadySettings st = flow::steady_settings_from(sp, op, ctx.out_dir / "checkpoint.bin");
+  session.set_steady_settings(st);
+  if (ctx.restart) {
+    session.restart(*ctx.restart);
+    ctx.progress.message(fmt::format("restarted from {} at iteration {}", ctx.restart->string(), session.iteration()));
+  }
+  const flow::FlowSolver& solver = session.solver();
+  ctx.progress.message(fmt::format("{}: {} cells (3-D blade), {} blades, R = {:.4g} reference chords ({:.4g} m), "
+                                   "tip Mach {}, collective {} deg, flux {}, {}",
+                                   c.name, solver.cell_count(), blades, bg.radius, bg.radius * bg.chord_m, tip_mach,
+                                   rp.real("collective_deg"), c.block("flux").plugin,
+                                   viscous ? fmt::format("Re_tip = {:g}, turbulence {}", fc.viscous.reynolds, turb_plugin)
+                                           : std::string("Euler")));
+  const motion::Vec3 omega_dir{0.0, -1.0, 0.0};
+  auto totals = [&] { return rotor_totals(solver.wall_loads(), blades, bg.radius, bg.chord, tip_mach, omega_dir, {0, 0, 0}); };
+  CsvWriter history(ctx.out_dir / "history.csv", {"iteration", "time", "residual", "residual_drop", "cfl", "ct", "cq"});
+  const auto t0 = std::chrono::steady_clock::now();
+  const int first_iteration = session.iteration();
+  const flow::SteadyResult r = session.run_steady([&](const flow::IterationRecord& rec) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const RotorTotals tt = totals();
+    history.row({static_cast<double>(rec.iteration), t, rec.norms.l2[0], rec.residual_drop, rec.cfl, tt.ct, tt.cq});
+    const int done = rec.iteration - first_iteration;
+    const double left = done > 0 ? t / done * (st.max_iterations - rec.iteration) : 0.0;
+    ctx.progress.status(fmt::format("iter {:5d}  res {:.3e} (drop {:.2f})  CT {:.6f}  CQ {:.7f}  <= {:.0f} s left",
+                                    rec.iteration, rec.norms.l2[0], rec.residual_drop, tt.ct, tt.cq, left));
+  });
+  history.flush();
+  if (r.status != flow::SteadyStatus::Diverged) session.save_checkpoint(st.checkpoint);
+  flow::write_fields(ctx.out_dir, bg.grid, solver, op);
+
+  const std::vector<flow::WallFaceLoad> loads = solver.wall_loads();
+  const BladeSections sections(bg.grid, loads);
+  const std::vector<double> stations = op.reals("stations");
+  std::vector<double> stations_r;
+  for (double s : stations) stations_r.push_back(s * bg.radius);
+  const std::string what = fmt::format("{}: output.stations", c.file);
+  const std::vector<StationLoad> at = sections.at(stations_r, what);
+  write_sections(ctx.out_dir / "sections.csv", sections, solver.surface(), stations, bg.radius, what);
+  {
+    CsvWriter air(ctx.out_dir / "airloads.csv", {"r_R", "psi_deg", "M2cn", "M2cm", "M2cc"});
+    for (std::size_t n = 0; n < at.size(); ++n) air.row({stations[n], 0.0, at[n].m2cn, at[n].m2cm, at[n].m2cc});
+    CsvWriter strips(ctx.out_dir / "strips.csv", {"r_R", "r_lo_R", "r_hi_R", "chord", "M2cn", "M2cm", "M2cc"});
+    for (const StripLoad& s : sections.strips())
+      strips.row({s.r() / bg.radius, s.r_lo / bg.radius, s.r_hi / bg.radius, s.frame.chord, s.m2cn, s.m2cm, s.m2cc});
+  }
+  const RotorTotals tt = totals();
+  nlohmann::json& s = ctx.summary;
+  s["ct"] = tt.ct;
+  s["cq"] = tt.cq;
+  s["ct_sigma"] = tt.ct_sigma;
+  s["figure_of_merit"] = tt.figure_of_merit;
+  s["iterations"] = r.iterations;
+  s["residual_drop"] = r.residual_drop;
+  s["cells"] = solver.cell_count();
+  nlohmann::json st_json = nlohmann::json::array();
+  for (std::size_t n = 0; n < at.size(); ++n)
+    st_json.push_back({{"r_R", stations[n]}, {"M2cn", at[n].m2cn}, {"M2cm", at[n].m2cm}, {"M2cc", at[n].m2cc},
+                       {"cn", at[n].m2cn / (tip_mach * tip_mach * stations[n] * stations[n])}});
+  s["stations"] = st_json;
+  ctx.progress.message(fmt::format("CT {:.6f}  CQ {:.7f}  CT/sigma {:.5f}  FM {:.4f}  ({} iterations, residual drop {:.2f})",
+                                   tt.ct, tt.cq, tt.ct_sigma, tt.figure_of_merit, r.iterations, r.residual_drop));
+  if (r.status == flow::SteadyStatus::Diverged)
+    throw NumericalError(fmt::format("{}: diverged at {}; last good state in {}", c.file, r.message,
+                                     st.checkpoint.string()));
+  return r.status == flow::SteadyStatus::Converged ? RunStatus::Converged : RunStatus::MaxIterations;
+}
+
+}  // namespace rotor_cfd
+
+void register_rotor_cfd_case_kinds(CaseKindTable& table) { table.add(rotor_cfd::rotor_cfd_case_kind()); }
+
+}  // namespace rotorflow
