@@ -5,4 +5,4 @@ rotorflow_core_module(NAME rotor_cfd
   SOURCES src/blade_sections.cpp src/rotor_cfd_case.cpp
   LINK rf_flow rf_grid
   REGISTER register_rotor_cfd_case_kinds
-  TESTS tests/test_blade_sections.cpp)
+  TESTS tests/test_blade_sections.cpp tests/test_rotor_cfd_case.cpp)

@@ -1,0 +1,110 @@
+// The `rotor_cfd` case kind end to end on a small Caradonna-Tung C-H mesh,
+// the roe plugin loaded through the real loader: an untwisted symmetric blade
+// at zero collective in hover carries no thrust (the flow is symmetric about
+// the chord plane), positive collective gives positive thrust and torque, the outputs
+// follow DESIGN.md §5, and stations outside the blade are refused.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "rotorflow/core/plugin_loader.hpp"
+#include "rotorflow/core/progress.hpp"
+#include "rotorflow/rotor_cfd/rotor_cfd_case.hpp"
+#include "rotorflow/sdk/errors.hpp"
+
+using namespace rotorflow;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Env {
+  Registry registry;
+  CaseKindTable kinds;
+  Env() {
+    PluginLoader loader({fs::path(ROTORFLOW_PLUGIN_DIR)});
+    for (const char* name : {"librf_flux_roe.so", "librf_turbulence_none.so"})
+      loader.load_file(fs::path(ROTORFLOW_PLUGIN_DIR) / name, registry);
+    register_rotor_cfd_case_kinds(kinds);
+  }
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("rf_rotor_cfd_" + std::to_string(getpid())) / name;
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write_case(const fs::path& dir) {
+  const fs::path f = dir / "hover.info";
+  std::ofstream(f) << "case   { name hover_small; kind rotor_cfd }\n"
+                      "blade  { planform caradonna_tung; root_cutout 0.2286 }\n"
+                      "mesh   { type blade_ch; wrap 49; normal 13; span 9; tip_span 5; farfield_chords 6 }\n"
+                      "rotor  { blades 2; collective_deg 0 }\n"
+                      "flow   { tip_mach 0.439 }\n"
+                      "flux   { plugin roe; limiter koren }\n"
+                      "solver { mode steady; cfl 5; cfl_start 1; cfl_ramp 20; max_iterations 150; residual_drop 8 }\n"
+                      "output { stations \"0.5 0.8\"; vtk false; plot3d false }\n";
+  return f;
+}
+
+RunStatus run(Env& env, const fs::path& file, const std::vector<std::string>& sets, const fs::path& out,
+              nlohmann::json& summary) {
+  const Case c = load_case(file.string(), sets, env.kinds, env.registry);
+  Progress progress(true, false);
+  RunContext ctx{c, env.registry, out, 2, std::nullopt, progress, summary};
+  return env.kinds.get(c.kind).run(ctx);
+}
+
+}  // namespace
+
+TEST(RotorCfdCase, ZeroCollectiveCarriesNoThrustAndPositiveCollectiveLifts) {
+  Env env;
+  const fs::path dir = scratch("thrust");
+  const fs::path file = write_case(dir);
+  nlohmann::json zero, lift;
+  run(env, file, {}, dir / "zero", zero);
+  run(env, file, {"rotor.collective_deg=6"}, dir / "lift", lift);
+  ASSERT_GT(lift["ct"].get<double>(), 1e-4);
+  EXPECT_GT(lift["cq"].get<double>(), 0.0);
+  // Symmetric to the level the run converges to: the residual of these hover
+  // runs stalls near 3 orders (validation/rotor_cfd/RESULTS.md), and at 150
+  // iterations |CT(0)| was 0.05 % of CT(6 deg) (1.8 % at 40 iterations).
+  EXPECT_LT(std::abs(zero["ct"].get<double>()), 0.01 * lift["ct"].get<double>());
+  // Outputs: one header line, then data.
+  for (const char* f : {"history.csv", "sections.csv", "airloads.csv", "strips.csv"}) {
+    std::ifstream in(dir / "lift" / f);
+    std::string header;
+    ASSERT_TRUE(std::getline(in, header)) << f;
+    EXPECT_NE(header[0], '#') << f;
+  }
+  std::ifstream air(dir / "lift" / "airloads.csv");
+  std::string line;
+  std::getline(air, line);
+  EXPECT_EQ(line, "r_R,psi_deg,M2cn,M2cm,M2cc");
+  std::ifstream sec(dir / "lift" / "sections.csv");
+  std::getline(sec, line);
+  EXPECT_EQ(line, "r_R,x_c,surface,cp");
+  int upper = 0, lower = 0;
+  while (std::getline(sec, line)) (line.find(",upper,") != std::string::npos ? upper : lower)++;
+  EXPECT_GT(upper, 10);
+  EXPECT_EQ(upper, lower);
+}
+
+TEST(RotorCfdCase, StationsOutsideTheBladeAreRefused) {
+  Env env;
+  const fs::path dir = scratch("bad");
+  const fs::path file = write_case(dir);
+  EXPECT_THROW(load_case(file.string(), {"output.stations=0.5 1.2"}, env.kinds, env.registry), ConfigError);
+  EXPECT_THROW(load_case(file.string(), {"solver.mode=unsteady"}, env.kinds, env.registry), ConfigError);
+  nlohmann::json s;
+  // Inside (0, 1) but inboard of the root cut-out's first strip: refused at run time.
+  try {
+    run(env, file, {"output.stations=0.1"}, dir / "root", s);
+    ADD_FAILURE() << "station 0.1 inboard of the root cut-out accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("output.stations: radius"), std::string::npos) << e.what();
+  }
+}
