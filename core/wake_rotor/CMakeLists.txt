@@ -1,7 +1,7 @@
 # Rotor wake coupled with the lifting line (thesis 2.2.5, 2.4.6): library
 # functions (wake_coupling.hpp) and the `wake_rotor` case kind (hover).
 rotorflow_core_module(NAME wake_rotor
-  SOURCES src/wake_coupling.cpp src/wake_rotor_case.cpp
+  SOURCES src/wake_coupling.cpp src/wake_plugins.cpp src/wake_rotor_case.cpp
   LINK rf_liftingline
   REGISTER register_wake_rotor_case_kinds
   TESTS tests/test_wake_rotor.cpp)

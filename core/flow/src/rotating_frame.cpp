@@ -2,6 +2,7 @@
 // the momentum source of the rotating axes and its implicit diagonal term
 // (flow_solver.hpp set_rotating_frame; motion/rotating_frame.hpp).
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -13,7 +14,8 @@ namespace rotorflow::flow {
 
 using detail::for_range;
 
-void FlowSolver::set_rotating_frame(const grid::Grid& grid, const motion::RotatingFrame& frame) {
+void FlowSolver::set_rotating_frame(const grid::Grid& grid, const motion::RotatingFrame& frame,
+                                    const motion::FieldVelocity& field) {
   if (grid.blocks.size() != blocks_.size())
     throw GridError(fmt::format("rotating frame: the grid has {} blocks, the solver {}", grid.blocks.size(),
                                 blocks_.size()));
@@ -30,6 +32,29 @@ void FlowSolver::set_rotating_frame(const grid::Grid& grid, const motion::Rotati
     motion::FaceArrays gf = motion::rotating_grid_flux(g, frame);
     for (int dir = 0; dir < 3; ++dir) {
       if (dir < L.flux_dirs()) {
+        if (field) {
+          // Eq. 2.21: the apparent grid velocity x_t - u' at the face centres.
+          const std::size_t n = gf[dir].size();
+          std::vector<double> u(n), v(n), w(n);
+          motion::FieldVelocitySamples fs;
+          fs.block = static_cast<int>(bi);
+          fs.dir = dir;
+          fs.n = n;
+          fs.x = b.m.fx[dir].data();
+          fs.y = b.m.fy[dir].data();
+          fs.z = b.m.fz[dir].data();
+          fs.u = u.data();
+          fs.v = v.data();
+          fs.w = w.data();
+          field(fs);
+          for (std::size_t f = 0; f < n; ++f) {
+            if (!std::isfinite(u[f] + v[f] + w[f]))
+              throw NumericalError(fmt::format("rotating frame: field velocity not finite at block {} direction {} "
+                                               "face {} ({}, {}, {})",
+                                               bi, dir, f, fs.x[f], fs.y[f], fs.z[f]));
+            gf[dir][f] -= u[f] * b.m.sx[dir][f] + v[f] * b.m.sy[dir][f] + w[f] * b.m.sz[dir][f];
+          }
+        }
         b.grid_flux[dir] = std::move(gf[dir]);
       } else {
         b.grid_flux[dir].assign(L.face_count(dir), 0.0);

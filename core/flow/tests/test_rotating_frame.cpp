@@ -144,3 +144,40 @@ TEST(RotatingFrame, RefusesTimeSteppingAndMismatchedGrids) {
   bad.omega[0] = std::nan("");
   EXPECT_THROW(s.set_rotating_frame(g, bad), ConfigError);
 }
+
+TEST(RotatingFrame, AUniformFieldVelocityKeepsTheFluidAtRest) {
+  // Field velocity approach (Eqs. 2.20-2.21) in the rotating frame: a uniform
+  // u' changes every face's grid flux by -u'.S, whose outward sum over a
+  // closed cell vanishes, so the state at rest stays exact; the faces carry it.
+  const grid::Grid g = fixtures::farfield_box(11, 9, 7, 0.35, 5);
+  FlowConditions fc;
+  fc.mach = 0.0;
+  fc.reference_mach = 0.5;
+  FlowSolver s(g, fc, fixtures::roe("koren"));
+  std::vector<double> before;
+  s.set_rotating_frame(g, tilted_frame());
+  before = s.blocks()[0].grid_flux[1];
+  const motion::Vec3 du{0.05, -0.1, 0.02};
+  s.set_rotating_frame(g, tilted_frame(), [&](motion::FieldVelocitySamples& f) {
+    for (std::size_t n = 0; n < f.n; ++n) {
+      f.u[n] = du[0];
+      f.v[n] = du[1];
+      f.w[n] = du[2];
+    }
+  });
+  s.compute_residual();
+  EXPECT_LT(max_residual_per_area(s), 1e-13);
+  const auto& b = s.blocks()[0];
+  double worst = 0;
+  for (std::size_t f = 0; f < before.size(); ++f) {
+    const double expect = before[f] - (du[0] * b.m.sx[1][f] + du[1] * b.m.sy[1][f] + du[2] * b.m.sz[1][f]);
+    worst = std::max(worst, std::abs(b.grid_flux[1][f] - expect));
+  }
+  EXPECT_LT(worst, 1e-15);
+  // A non-finite field velocity is refused.
+  EXPECT_THROW(s.set_rotating_frame(g, tilted_frame(),
+                                    [](motion::FieldVelocitySamples& f) {
+                                      for (std::size_t n = 0; n < f.n; ++n) f.u[n] = f.v[n] = f.w[n] = std::nan("");
+                                    }),
+               NumericalError);
+}

@@ -9,6 +9,7 @@
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/sdk/strings.hpp"
 #include "rotorflow/wake_rotor/wake_coupling.hpp"
+#include "rotorflow/wake_rotor/wake_plugins.hpp"
 
 namespace rotorflow {
 
@@ -72,15 +73,6 @@ BlockSpec aero_block() {
   return b;
 }
 
-BlockSpec wake_block() {
-  BlockSpec b;
-  b.name = "wake";
-  b.doc = "the WakeModel plugin (its `inducer` key names the WakeInducer plugin)";
-  b.plugin_kind = WakeModel::kKind;
-  b.default_plugin = "free_wake";
-  return b;
-}
-
 BlockSpec coupling_block() {
   BlockSpec b;
   b.name = "coupling";
@@ -108,36 +100,6 @@ BlockSpec output_block() {
   b.doc = "outputs";
   b.schema.add_bool("vtk", true).with_doc("also write wake.vtk (legacy VTK polylines for ParaView)");
   return b;
-}
-
-// The wake model of the `wake` block; its own checks (a step that does not
-// divide 360 deg, ...) come back as ConfigError naming the file and the key.
-std::shared_ptr<WakeModel> make_wake_model(const Case& c, const Registry& registry) {
-  try {
-    return c.create<WakeModel>(registry, "wake");
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("{}: {} ({})", c.file, e.what(), c.block("wake").plugin));
-  }
-}
-
-// The inducer named by the wake model must be a WakeInducer plugin.
-std::shared_ptr<WakeInducer> make_inducer(const Case& c, const Registry& registry, const std::string& name) {
-  const RegistryEntry* e = registry.find(WakeInducer::kKind, name);
-  if (!e) {
-    const auto avail = registry.names(WakeInducer::kKind);
-    throw ConfigError(fmt::format("{}: wake.inducer ({}): '{}' is not a WakeInducer plugin.{} available: {}", c.file,
-                                  c.block("wake").plugin, name, did_you_mean(name, avail),
-                                  avail.empty() ? "(none found)" : join(avail, ", ")));
-  }
-  Diagnostics diag;
-  const Params p = e->schema.apply(boost::property_tree::ptree(), c.file, "wake.inducer", name, diag);
-  diag.throw_if_any();
-  return registry.create<WakeInducer>(name, p);
-}
-
-void validate_wake_plugins(const Case& c, const Registry& registry) {
-  const auto model = make_wake_model(c, registry);
-  make_inducer(c, registry, model->inducer_name());
 }
 
 RunStatus run_wake_rotor(RunContext& ctx) {
@@ -169,9 +131,9 @@ RunStatus run_wake_rotor(RunContext& ctx) {
 
   // The plugins (already checked by validate_wake_plugins at load time).
   const std::string model_name = c.block("wake").plugin;
-  const std::shared_ptr<WakeModel> model = make_wake_model(c, ctx.registry);
+  const std::shared_ptr<WakeModel> model = wake_rotor::make_wake_model(c, ctx.registry);
   const std::string inducer_name = model->inducer_name();
-  auto inducer = make_inducer(c, ctx.registry, inducer_name);
+  auto inducer = wake_rotor::make_inducer(c, ctx.registry, inducer_name);
 
   const Params& cp = c.params("coupling");
   wake_rotor::CouplingOptions co;
@@ -273,10 +235,10 @@ CaseKind make_wake_rotor_case_kind() {
   CaseKind k;
   k.name = "wake_rotor";
   k.doc = "hovering rigid rotor: lifting line (Weissinger-L near wake) coupled with a WakeModel plugin (free or prescribed wake) on a WakeInducer (thesis 2.2.5, 2.4.6)";
-  k.blocks = {rotor_block(), airfoil_block(), controls_block(), aero_block(), wake_block(),
+  k.blocks = {rotor_block(), airfoil_block(), controls_block(), aero_block(), wake_rotor::wake_block("free_wake"),
               coupling_block(), reference_block(), output_block()};
   k.run = run_wake_rotor;
-  k.validate_plugins = validate_wake_plugins;
+  k.validate_plugins = wake_rotor::validate_wake_plugins;
   return k;
 }
 

@@ -28,6 +28,7 @@
 #include "rotorflow/flow/flow_state.hpp"
 #include "rotorflow/flow/halo_exchange.hpp"
 #include "rotorflow/grid/structured_grid.hpp"
+#include "rotorflow/motion/gcl_time_metrics.hpp"
 #include "rotorflow/motion/rotating_frame.hpp"
 #include "rotorflow/sdk/flux_scheme.hpp"
 
@@ -119,7 +120,14 @@ class FlowSolver {
   // runs' no-slip walls the frame velocity. `grid` is the solver's grid.
   // Time-accurate steps are for grids moving in the inertial frame:
   // begin_physical_step refuses a solver with a rotating frame.
-  void set_rotating_frame(const grid::Grid& grid, const motion::RotatingFrame& frame);
+  // `field` (optional): an external velocity u' (a vortex wake, in the
+  // frame's axes) by the field velocity approach (Eqs. 2.20-2.21): every
+  // face's grid flux gets -u' . S at its centre. Steady, so there is no
+  // apparent volume to absorb the discrete divergence of u': a non-uniform u'
+  // leaves that (small, O(h^2) for a smooth divergence-free field) as a mass
+  // source. Call again to replace u' (e.g. after a wake update).
+  void set_rotating_frame(const grid::Grid& grid, const motion::RotatingFrame& frame,
+                          const motion::FieldVelocity& field = {});
   const std::optional<motion::RotatingFrame>& rotating_frame() const { return frame_; }
   // Viscous runs: the no-slip wall faces move with velocity(face centre); the
   // wall-normal part is replaced by the grid flux / |S| as in set_wall_velocity.
