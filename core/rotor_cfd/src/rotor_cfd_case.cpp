@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <tbb/task_arena.h>
@@ -17,6 +18,8 @@
 #include "rotorflow/grid/blade_mesh.hpp"
 #include "rotorflow/grid/blade_mesh_params.hpp"
 #include "rotorflow/rotor_cfd/blade_sections.hpp"
+#include "rotorflow/rotor_cfd/hover_wake.hpp"
+#include "rotorflow/wake_rotor/wake_plugins.hpp"
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/sdk/flux_scheme.hpp"
 #include "rotorflow/sdk/turbulence_model.hpp"
@@ -42,6 +45,26 @@ ParamSchema rotor_flow_schema() {
   s.add_real("tip_mach").make_required().range(0, 2, false, true).with_unit("-")
       .with_doc("tip Mach number Omega R / a_inf (hover: the free stream is at rest)");
   flow::add_gas_and_viscous_keys(s);
+  return s;
+}
+
+ParamSchema inflow_schema() {
+  ParamSchema s;
+  s.add_choice("model", {"none", "wake"}, std::string("none"))
+      .with_doc("none: the grid's own flow only (a single-blade mesh then misses most of the induced inflow); wake: "
+                "the velocity of the `wake` block's WakeModel by the field velocity approach (Section 2.2.6)");
+  s.add_real("skip_age_deg", 30.0).range(0, 360).with_unit("deg")
+      .with_doc("the blade's own wake younger than this is left to the grid (thesis: 30 deg)");
+  s.add_int("first_update", 200).at_least(1).with_doc("iteration of the first wake update");
+  s.add_int("update_every", 200).at_least(1).with_doc("iterations between wake updates");
+  s.add_real("relaxation", 0.5).range(0, 1, false, true).with_unit("-")
+      .with_doc("of the circulation handed to the wake at each update");
+  s.add_real("tolerance", 2e-3).range(0, 1, false, true).with_unit("-")
+      .with_doc("wake converged when |dCT|/CT between updates (Kutta-Joukowski CT of the circulation) is below this");
+  s.add_real("kinematic_viscosity_m2_s", 1.46e-5).range(0, 1, false, true).with_unit("m^2/s")
+      .with_doc("air viscosity of the vortex core growth (sea level)");
+  s.add_real("sound_speed_m_s", 340.3).range(0, 2000, false, true).with_unit("m/s")
+      .with_doc("speed of sound: tip speed = tip_mach * this (core growth only)");
   return s;
 }
 
@@ -153,6 +176,15 @@ CaseKind rotor_cfd_case_kind() {
   output.doc = "outputs and checkpoints";
   output.schema = rotor_output_schema();
   k.blocks.push_back(output);
+  BlockSpec inflow;
+  inflow.name = "inflow";
+  inflow.doc = "induced inflow from a vortex wake model (field velocity approach)";
+  inflow.schema = inflow_schema();
+  k.blocks.push_back(inflow);
+  k.blocks.push_back(wake_rotor::wake_block("prescribed_wake"));
+  k.validate_plugins = [](const Case& c, const Registry& registry) {
+    if (c.params("inflow").text("model") == "wake") wake_rotor::validate_wake_plugins(c, registry);
+  };
   k.validate = [](const Case& c) {
     for (double s : c.params("output").reals("stations"))
       if (!(s > 0.0 && s < 1.0))
@@ -214,6 +246,42 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
                                            : std::string("Euler")));
   const motion::Vec3 omega_dir{0.0, -1.0, 0.0};
   auto totals = [&] { return rotor_totals(solver.wall_loads(), blades, bg.radius, bg.chord, tip_mach, omega_dir, {0, 0, 0}); };
+  // Wake inflow (inflow.model wake): updated from the strips' circulation
+  // every `update_every` iterations from `first_update` on.
+  const Params& ip = c.params("inflow");
+  std::unique_ptr<HoverWakeInflow> wake;
+  int next_update = static_cast<int>(ip.integer("first_update"));
+  double wake_ct = 0.0, wake_change = 1.0;
+  if (ip.text("model") == "wake") {
+    auto model = wake_rotor::make_wake_model(c, ctx.registry);
+    auto inducer = wake_rotor::make_inducer(c, ctx.registry, model->inducer_name());
+    const grid::BladePlanform planform =
+        grid::planform_from_params(c.params("blade"), [&](const std::string& p) { return c.resolve_path(p); });
+    RotorWakeInput in;
+    in.blades = blades;
+    in.root_cutout = planform.root_cutout / planform.radius;
+    in.solidity = blades * bg.chord_m / (std::numbers::pi * planform.radius);
+    const double tip_speed = tip_mach * ip.real("sound_speed_m_s");
+    in.nu = ip.real("kinematic_viscosity_m2_s") / (tip_speed * planform.radius);
+    HoverWakeSettings ws;
+    ws.skip_age_deg = ip.real("skip_age_deg");
+    ws.relaxation = ip.real("relaxation");
+    wake = std::make_unique<HoverWakeInflow>(model, inducer, in, bg.radius, tip_mach, ws);
+  }
+  std::optional<CsvWriter> wake_history;
+  if (wake)
+    wake_history.emplace(ctx.out_dir / "wake_updates.csv",
+                         std::vector<std::string>{"update", "iteration", "ct_circulation", "ct_change"});
+  auto update_wake = [&](int iteration) {
+    const BladeSections sec(bg.grid, solver.wall_loads());
+    const double ct = wake->update(sec.strips());
+    wake_change = wake_ct > 0.0 ? std::abs(ct - wake_ct) / ct : 1.0;
+    wake_ct = ct;
+    session.solver().set_rotating_frame(bg.grid, frame, wake->field());
+    wake_history->row({static_cast<double>(wake->updates()), static_cast<double>(iteration), ct, wake_change});
+    ctx.progress.message(fmt::format("wake update {} at iteration {}: CT (circulation) {:.6f}, change {:.2e}",
+                                     wake->updates(), iteration, ct, wake_change));
+  };
   CsvWriter history(ctx.out_dir / "history.csv", {"iteration", "time", "residual", "residual_drop", "cfl", "ct", "cq"});
   const auto t0 = std::chrono::steady_clock::now();
   const int first_iteration = session.iteration();
@@ -225,6 +293,10 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
     const double left = done > 0 ? t / done * (st.max_iterations - rec.iteration) : 0.0;
     ctx.progress.status(fmt::format("iter {:5d}  res {:.3e} (drop {:.2f})  CT {:.6f}  CQ {:.7f}  <= {:.0f} s left",
                                     rec.iteration, rec.norms.l2[0], rec.residual_drop, tt.ct, tt.cq, left));
+    if (wake && rec.iteration >= next_update && rec.iteration < st.max_iterations) {
+      update_wake(rec.iteration);
+      next_update = rec.iteration + static_cast<int>(ip.integer("update_every"));
+    }
   });
   history.flush();
   if (r.status != flow::SteadyStatus::Diverged) session.save_checkpoint(st.checkpoint);
@@ -246,7 +318,15 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
       strips.row({s.r() / bg.radius, s.r_lo / bg.radius, s.r_hi / bg.radius, s.frame.chord, s.m2cn, s.m2cm, s.m2cc});
   }
   const RotorTotals tt = totals();
+  if (wake_history) wake_history->flush();
   nlohmann::json& s = ctx.summary;
+  const bool wake_converged = !wake || (wake->updates() >= 2 && wake_change < ip.real("tolerance"));
+  if (wake) {
+    s["wake_updates"] = wake->updates();
+    s["wake_ct_change"] = wake_change;
+    s["wake_converged"] = wake_converged;
+    s["ct_circulation"] = wake_ct;
+  }
   s["ct"] = tt.ct;
   s["cq"] = tt.cq;
   s["ct_sigma"] = tt.ct_sigma;
@@ -264,7 +344,9 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   if (r.status == flow::SteadyStatus::Diverged)
     throw NumericalError(fmt::format("{}: diverged at {}; last good state in {}", c.file, r.message,
                                      st.checkpoint.string()));
-  return r.status == flow::SteadyStatus::Converged ? RunStatus::Converged : RunStatus::MaxIterations;
+  // Converged: the residual criterion met and, with a wake, the last wake
+  // update changed CT by less than inflow.tolerance.
+  return r.status == flow::SteadyStatus::Converged && wake_converged ? RunStatus::Converged : RunStatus::MaxIterations;
 }
 
 }  // namespace rotor_cfd
