@@ -13,7 +13,7 @@ export CCACHE_BASEDIR="$PWD"
 
 packages=(cmake ninja-build g++ ccache libeigen3-dev libboost-dev libboost-filesystem-dev
           libboost-program-options-dev libtbb-dev libfmt-dev libgtest-dev libgmock-dev
-          libbenchmark-dev nlohmann-json3-dev)
+          libbenchmark-dev nlohmann-json3-dev python3 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -38,6 +38,7 @@ case "$mode" in
   demo)
     echo "== running cases/demo.info"
     "$build/bin/rotorflow" run cases/demo.info --out "$build/demo"
+    echo "== plots of the demo (matplotlib): $build/demo/plots/"
     ;;
   test)
     echo "== running the test suite"

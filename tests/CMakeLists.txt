@@ -83,3 +83,28 @@ foreach(case_file IN LISTS shipped_cases)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(case_check_${case_name} PROPERTIES LABELS "core;cases")
 endforeach()
+
+# Parameter documentation generated from the schemas: docs/parameters.md and the
+# tables of the plugin READMEs are what `rotorflow describe --markdown` prints
+# (bash scripts/update_docs.sh rewrites them). A subset build lacks plugins.
+if(NOT ROTORFLOW_ONLY)
+  add_test(NAME docs_parameters_up_to_date COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rotorflow>
+    -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.cmake)
+  set_tests_properties(docs_parameters_up_to_date PROPERTIES LABELS "core;docs" ENVIRONMENT "ROTORFLOW_PLUGIN_PATH=")
+endif()
+
+# The output contract (DESIGN.md §5) as Python's csv module reads it, on
+# demo-size runs of several case kinds, then the matplotlib plots of the same
+# folders (skipped without matplotlib). The runs need the whole tree.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND NOT ROTORFLOW_ONLY)
+  set(outputs_work ${PROJECT_BINARY_DIR}/test-outputs)
+  add_test(NAME outputs_csv_contract COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs.py
+    outputs $<TARGET_FILE:rotorflow> ${PROJECT_SOURCE_DIR} ${outputs_work})
+  set_tests_properties(outputs_csv_contract PROPERTIES LABELS "core;outputs" FIXTURES_SETUP output_folders
+    ENVIRONMENT "ROTORFLOW_PLUGIN_PATH=")
+  add_test(NAME outputs_plots COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs.py
+    plots $<TARGET_FILE:rotorflow> ${PROJECT_SOURCE_DIR} ${outputs_work})
+  set_tests_properties(outputs_plots PROPERTIES LABELS "core;outputs;plots" FIXTURES_REQUIRED output_folders
+    SKIP_RETURN_CODE 77 ENVIRONMENT "ROTORFLOW_PLUGIN_PATH=")
+endif()

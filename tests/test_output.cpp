@@ -46,44 +46,35 @@ TEST(Output, CsvRowsMustMatchHeader) {
   EXPECT_EQ(row, "1,2.5");
 }
 
-#include "rotorflow/core/plot_png.hpp"
+#include "rotorflow/core/csv_columns.hpp"
 
-TEST(Plots, PngHasSignatureHeaderAndExpectedSize) {
-  PlotSpec spec;
-  spec.title = "test";
-  spec.width = 120;
-  spec.height = 80;
-  spec.series.push_back({{0, 1, 2}, {1, 4, 9}, "y"});
-  const Image img = render_plot(spec);
-  ASSERT_EQ(img.rgb.size(), 3u * 120 * 80);
-  // Something was drawn: not every pixel is white.
-  EXPECT_NE(std::count(img.rgb.begin(), img.rgb.end(), 255), static_cast<long>(img.rgb.size()));
-  const fs::path f = fs::temp_directory_path() / "rotorflow_plot.png";
-  write_png(f, img);
-  std::ifstream in(f, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 33u);
-  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  EXPECT_EQ(bytes.substr(12, 4), "IHDR");
-  auto u32 = [&](std::size_t at) {
-    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
-           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
-  };
-  EXPECT_EQ(u32(16), 120u);
-  EXPECT_EQ(u32(20), 80u);
-  // Stored deflate: the file holds the raw scanlines plus fixed overhead.
-  const std::size_t raw = 80 * (1 + 3 * 120);
-  EXPECT_EQ(bytes.size(), 8 + 25 + 12 + 2 + 5 * ((raw + 65534) / 65535) + raw + 4 + 12);
+TEST(Output, CsvHasOneHeaderLineAndNoComment) {
+  const fs::path f = fs::temp_directory_path() / "rotorflow_test_header.csv";
+  {
+    CsvWriter w(f, {"iteration", "residual"});
+    w.row({1, 0.5});
+  }
+  std::ifstream in(f);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "iteration,residual");  // DESIGN.md §5: no comment line before the header
 }
 
-TEST(Plots, StandardPlotsFromHistoryAndSurface) {
-  const fs::path dir = fs::temp_directory_path() / "rotorflow_plots_run";
+TEST(CsvColumns, EveryColumnOfAFolderIsDescribedInTheSummary) {
+  const fs::path dir = fs::temp_directory_path() / "rotorflow_csv_columns";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "history.csv") << "iteration,time,residual,cl,cd,cm\n1,0,1,0.1,0.01,0\n2,0,0.1,0.2,0.01,0\n";
-  std::ofstream(dir / "surface.csv") << "x,y,z,cp,cf\n0,0,0,1,0\n0.5,0.1,0,-0.5,0\n";
-  const auto files = write_standard_plots(dir);
-  EXPECT_EQ(files.size(), 3u);
-  for (const auto& f : files) EXPECT_TRUE(fs::file_size(f) > 1000) << f;
+  std::ofstream(dir / "history.csv") << "iteration,time,residual,cl,cd,cm\n1,0,1,0.1,0.01,0\n";
+  std::ofstream(dir / "trim.csv") << "iteration,theta0_deg,F1,F2,jacobian\n";
+  std::ofstream(dir / "mine.csv") << "x,unknown_column\n";
+  nlohmann::json s = {{"columns", {{"mine.csv", {{"x", "set by the case kind"}}}}}};
+  add_csv_columns(s, dir);
+  EXPECT_EQ(s["columns"]["history.csv"]["time"], "wall-clock time since the start of the run (s)");
+  EXPECT_NE(s["columns"]["history.csv"]["residual"].get<std::string>().find("density residual"), std::string::npos);
+  EXPECT_NE(s["columns"]["trim.csv"]["F2"].get<std::string>().find("F_2"), std::string::npos);
+  EXPECT_EQ(s["columns"]["mine.csv"]["x"], "set by the case kind");  // a kind's own entry is kept
+  // Unsteady history.csv: `time` is physical time.
+  EXPECT_EQ(describe_csv_column("history.csv", "time", {"step", "time"}), "physical time t a_inf / c (-)");
+  EXPECT_EQ(describe_csv_column("x.csv", "unknown_column", {}), "");
   fs::remove_all(dir);
 }

@@ -16,3 +16,7 @@ target_link_libraries(rotorflow PRIVATE rf_framework ${modules} Boost::program_o
 target_compile_definitions(rotorflow PRIVATE ROTORFLOW_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(rotorflow PROPERTIES ENABLE_EXPORTS ON)
 install(TARGETS rotorflow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# python/rotorflow (plot.py): run by `rotorflow plot` and at the end of a run.
+target_compile_definitions(rotorflow PRIVATE ROTORFLOW_PYTHON_SOURCE_DIR="${PROJECT_SOURCE_DIR}/python")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/rotorflow DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorflow/python
+  PATTERN __pycache__ EXCLUDE)

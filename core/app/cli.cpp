@@ -1,11 +1,14 @@
-// rotorflow run|check|plugins|describe. Exit codes (DESIGN.md §3): 0 success,
+// rotorflow run|check|plugins|describe|plot. Exit codes (DESIGN.md §3): 0 success,
 // 1 the run failed (diverged, NaN, not converged when required), 2 bad input or usage.
 #include "cli.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 
@@ -15,8 +18,9 @@
 #include <tbb/global_control.h>
 
 #include "rotorflow/core/case_kind.hpp"
+#include "rotorflow/core/csv_columns.hpp"
 #include "rotorflow/core/output.hpp"
-#include "rotorflow/core/plot_png.hpp"
+#include "rotorflow/core/parameter_docs.hpp"
 #include "rotorflow/core/plugin_loader.hpp"
 #include "rotorflow/core/progress.hpp"
 #include "rotorflow/sdk/errors.hpp"
@@ -38,11 +42,13 @@ constexpr int kExitBadInput = 2;
 const char* kUsage =
     "usage:\n"
     "  rotorflow run CASE [--set key.path=value]... [--out DIR] [--threads N]\n"
-    "                     [--restart CHECKPOINT] [--quiet] [--plugin-path DIR]...\n"
+    "                     [--restart CHECKPOINT] [--quiet] [--no-plots] [--plugin-path DIR]...\n"
     "  rotorflow check CASE [--set key.path=value]...   validate only\n"
     "  rotorflow plugins [--json]                       every plugin found\n"
     "  rotorflow describe KIND/NAME                     parameter schema of a plugin\n"
-    "  rotorflow describe case/KIND                     blocks of a case kind\n";
+    "  rotorflow describe case/KIND                     blocks of a case kind\n"
+    "  rotorflow describe --markdown [KIND/NAME]        the same as Markdown (all: docs/parameters.md)\n"
+    "  rotorflow plot OUT_DIR [--reference FILE]        plots of an output folder (python3, matplotlib)\n";
 
 void print_error(const std::string& message) {
   // One problem per line, each with the prefix, so every problem is visible.
@@ -96,12 +102,20 @@ void describe_block(const BlockSpec& b, const Registry& registry) {
   }
 }
 
-int cmd_describe(Environment& env, const std::string& what) {
+int cmd_describe(Environment& env, const std::string& what, bool markdown) {
+  if (markdown && what.empty()) {
+    std::cout << markdown_all(env.kinds, env.registry);
+    return kExitOk;
+  }
   const auto slash = what.find('/');
   if (slash == std::string::npos) throw ConfigError("describe: expected KIND/NAME, e.g. flux/roe, got '" + what + "'");
   const std::string kind = what.substr(0, slash), name = what.substr(slash + 1);
   if (kind == "case") {
     const CaseKind& k = env.kinds.get(name);
+    if (markdown) {
+      std::cout << markdown_case_kind(k, env.registry);
+      return kExitOk;
+    }
     std::cout << "case kind " << k.name << ": " << k.doc << "\n\ncase\n"
               << "  name  (string)  case name\n  kind  (string)  " << k.name << "\n";
     for (const auto& b : k.blocks) {
@@ -111,10 +125,91 @@ int cmd_describe(Environment& env, const std::string& what) {
     return kExitOk;
   }
   const RegistryEntry& e = env.registry.get(kind, name);
+  if (markdown) {
+    // The table alone: what a plugin README holds between its markers.
+    std::cout << markdown_table(e.schema);
+    return kExitOk;
+  }
   std::cout << e.kind << "/" << e.name << " " << e.version << "  " << e.description << "\n"
             << "library: " << e.source << "\nparameters:\n"
             << (e.schema.specs().empty() ? "  (none)\n" : e.schema.describe());
   return kExitOk;
+}
+
+// ---- plots: python/rotorflow/plot.py (matplotlib) ----------------------------
+
+constexpr int kPlotNoMatplotlib = 3;  // plot.py's exit code when matplotlib is missing
+constexpr int kPlotNoPython = 127;
+
+// The folder holding the `rotorflow` Python package: the install's
+// share/rotorflow/python beside bin/, else the source tree this was built from.
+fs::path python_package_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "rotorflow" / "python";
+    if (fs::exists(installed / "rotorflow" / "plot.py")) return installed;
+  }
+  return ROTORFLOW_PYTHON_SOURCE_DIR;
+}
+
+// `python -m rotorflow.plot ARGS...` with the package on PYTHONPATH; its exit
+// status, kPlotNoPython when the interpreter cannot be started.
+int run_python_plot(const std::string& python, const std::vector<std::string>& args) {
+  std::cout.flush();
+  std::cerr.flush();
+  const std::string pkg = python_package_dir().string();
+  const pid_t pid = ::fork();
+  if (pid < 0) return kPlotNoPython;
+  if (pid == 0) {
+    std::string path = pkg;
+    if (const char* old = std::getenv("PYTHONPATH"); old && *old) path += std::string(":") + old;
+    ::setenv("PYTHONPATH", path.c_str(), 1);
+    std::vector<std::string> all = {python, "-m", "rotorflow.plot"};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execvp(argv[0], argv.data());
+    ::_exit(kPlotNoPython);
+  }
+  int st = 0;
+  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 1;
+}
+
+// Runs plot.py on `out_dir` with the first interpreter that has matplotlib:
+// $ROTORFLOW_PYTHON if set, else python3 on the PATH, then /usr/bin/python3
+// (Debian's, where python3-matplotlib installs). Returns 0, kPlotNoMatplotlib
+// when none has it, or plot.py's failure code.
+int make_plots(const fs::path& out_dir, const std::optional<std::string>& reference, bool quiet) {
+  std::vector<std::string> args = {out_dir.string()};
+  if (reference) args.insert(args.end(), {"--reference", *reference});
+  if (quiet) args.push_back("--quiet");
+  std::vector<std::string> candidates;
+  if (const char* p = std::getenv("ROTORFLOW_PYTHON"); p && *p) candidates = {p};
+  else candidates = {"python3", "/usr/bin/python3"};
+  for (const auto& py : candidates) {
+    const int rc = run_python_plot(py, args);
+    if (rc != kPlotNoMatplotlib && rc != kPlotNoPython) return rc;
+  }
+  return kPlotNoMatplotlib;
+}
+
+const char* kNoMatplotlib =
+    "no python3 with matplotlib found (Debian: apt-get install python3-matplotlib; ROTORFLOW_PYTHON names an "
+    "interpreter)";
+
+int cmd_plot(const std::string& dir, const std::optional<std::string>& reference, bool quiet) {
+  if (!fs::is_directory(dir)) throw IoError("plot: no such output folder " + dir);
+  if (reference && !fs::exists(*reference)) throw IoError("plot: --reference: no such file " + *reference);
+  const int rc = make_plots(dir, reference, quiet);
+  if (rc == kPlotNoMatplotlib) {
+    print_error(std::string("plot: ") + kNoMatplotlib);
+    return kExitRunFailed;
+  }
+  return rc == 0 ? kExitOk : kExitRunFailed;
 }
 
 nlohmann::json plugins_used(const Case& c, const CaseKind& kind) {
@@ -127,7 +222,7 @@ nlohmann::json plugins_used(const Case& c, const CaseKind& kind) {
 
 int cmd_run(Environment& env, const std::string& case_file, const std::vector<std::string>& sets,
             const std::optional<std::string>& out, int threads, const std::optional<std::string>& restart,
-            bool quiet, bool check_only) {
+            bool quiet, bool check_only, bool plots) {
   const Case c = load_case(case_file, sets, env.kinds, env.registry);
   const CaseKind& kind = env.kinds.get(c.kind);
   if (check_only) {
@@ -155,11 +250,14 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
   const int exit_code = outcome.exit_code();
   const std::string& failure = outcome.message;
   progress.finish();
-  try {
-    write_standard_plots(out_dir);
-  } catch (const std::exception& e) {
-    // Pictures are a convenience: a failure to draw them never fails the run.
-    std::cerr << "warning: plots not written: " << e.what() << "\n";
+  // Pictures are a convenience: without python3/matplotlib, or when plot.py
+  // fails, the run says so in one line and keeps its status (a kind may ask
+  // for none: summary "plots": false, e.g. airfoil_table's table.plots).
+  if (plots && summary.value("plots", true)) {
+    const int rc = make_plots(out_dir, std::nullopt, quiet);
+    if (rc == kPlotNoMatplotlib && !quiet) std::cout << "plots: not made: " << kNoMatplotlib << "\n";
+    if (rc != 0 && rc != kPlotNoMatplotlib)
+      std::cerr << "warning: plots not made: python/rotorflow/plot.py exited with " << rc << "\n";
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // summary.json is written always, last, also on failure (DESIGN.md §5).
@@ -169,6 +267,8 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
   s["plugins"] = plugins_used(c, kind);
   s["wall_seconds"] = wall;
   if (!failure.empty()) s["error"] = failure;
+  // What every CSV column means, with units (DESIGN.md §5: no comment lines in CSVs).
+  add_csv_columns(s, out_dir);
   write_file_atomic(out_dir / "summary.json", s.dump(2) + "\n");
   if (!failure.empty()) print_error(failure);
   if (!quiet) {
@@ -200,12 +300,14 @@ int cli_main(int argc, char** argv) {
   }
   po::options_description opts("options");
   std::vector<std::string> sets, plugin_dirs;
-  std::string out, restart;
+  std::string out, restart, reference;
   int threads = 0;
   opts.add_options()("set", po::value(&sets)->composing(), "override key.path=value")(
       "out", po::value(&out), "output folder")("threads", po::value(&threads), "worker threads")(
       "restart", po::value(&restart), "checkpoint to restart from")("quiet", "no progress output")(
-      "json", "JSON output (plugins)")("plugin-path", po::value(&plugin_dirs)->composing(),
+      "json", "JSON output (plugins)")("markdown", "Markdown output (describe)")(
+      "no-plots", "no plots at the end of the run")("reference", po::value(&reference),
+                                                      "experiment or reference Cp file (plot)")("plugin-path", po::value(&plugin_dirs)->composing(),
                                        "extra plugin folder")(
       "positional", po::value<std::vector<std::string>>(), "");
   po::positional_options_description pos;
@@ -226,17 +328,24 @@ int cli_main(int argc, char** argv) {
     set_up(env, plugin_dirs);
     if (command == "plugins") return cmd_plugins(env, vm.count("json") > 0);
     if (command == "describe") {
+      const bool markdown = vm.count("markdown") > 0;
+      if (markdown && positional.empty()) return cmd_describe(env, "", true);
       if (positional.size() != 1) throw ConfigError("describe: expected one KIND/NAME argument");
-      return cmd_describe(env, positional[0]);
+      return cmd_describe(env, positional[0], markdown);
+    }
+    if (command == "plot") {
+      if (positional.size() != 1) throw ConfigError("plot: expected one OUT_DIR argument");
+      return cmd_plot(positional[0], vm.count("reference") ? std::optional<std::string>(reference) : std::nullopt,
+                      vm.count("quiet") > 0);
     }
     if (command == "run" || command == "check") {
       if (positional.size() != 1) throw ConfigError(command + ": expected one CASE file argument");
       return cmd_run(env, positional[0], sets, vm.count("out") ? std::optional<std::string>(out) : std::nullopt,
                      threads, vm.count("restart") ? std::optional<std::string>(restart) : std::nullopt,
-                     vm.count("quiet") > 0, command == "check");
+                     vm.count("quiet") > 0, command == "check", vm.count("no-plots") == 0);
     }
     std::cerr << "error: unknown command '" << command << "'."
-              << did_you_mean(command, {"run", "check", "plugins", "describe"}) << "\n"
+              << did_you_mean(command, {"run", "check", "plugins", "describe", "plot"}) << "\n"
               << kUsage;
     return kExitBadInput;
   } catch (const NumericalError& e) {

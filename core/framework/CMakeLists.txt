@@ -5,9 +5,8 @@ add_library(rf_framework STATIC
   src/plugin_loader.cpp
   src/progress.cpp
   src/output.cpp
-  src/png_writer.cpp
-  src/plot_render.cpp
-  src/standard_plots.cpp)
+  src/csv_columns.cpp
+  src/parameter_docs.cpp)
 target_include_directories(rf_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rf_framework PUBLIC Rotorflow::sdk Boost::filesystem
   nlohmann_json::nlohmann_json fmt::fmt TBB::tbb Eigen3::Eigen)

@@ -16,7 +16,7 @@ import zlib
 
 def read_table(path):
     with open(path) as f:
-        rows = [r for r in csv.DictReader(line for line in f if not line.startswith('#'))]
+        rows = list(csv.DictReader(f))  # one header line, then data (DESIGN.md §5)
     for r in rows:
         for k in ('mach', 'alpha_deg', 'cl', 'cd', 'cm', 'wall_seconds', 'average_time', 'average_chords', 'cl_std'):
             r[k] = float(r[k])

@@ -58,8 +58,8 @@ def read_experiment(path=EXP):
 def read_surface(run_dir):
     xs, ys, cps, cfs = [], [], [], []
     with open(os.path.join(run_dir, "surface.csv")) as f:
-        rows = [r for r in f if not r.startswith("#")]
-    for r in csv.DictReader(rows):
+        rows = list(csv.DictReader(f))  # one header line, then data (DESIGN.md §5)
+    for r in rows:
         xs.append(float(r["x"]))
         ys.append(float(r["y"]))
         cps.append(float(r["cp"]))
@@ -112,7 +112,7 @@ def history_stats(run_dir, window=1000):
     if not os.path.exists(path):
         return float("nan"), float("nan"), 0
     with open(path) as f:
-        rows = list(csv.DictReader(r for r in f if not r.startswith("#")))
+        rows = list(csv.DictReader(f))  # one header line, then data (DESIGN.md §5)
     res = [float(r["residual"]) for r in rows]
     cl = [float(r["cl"]) for r in rows]
     drop = math.log10(max(res[:50]) / res[-1]) if res and res[-1] > 0 else float("nan")

@@ -25,7 +25,7 @@ def read(run):
     rows = []
     for part in run.split("+"):
         with open(os.path.join(part, "history.csv")) as f:
-            new = list(csv.DictReader(r for r in f if not r.startswith("#")))
+            new = list(csv.DictReader(f))  # one header line, then data (DESIGN.md §5)
         t0 = float(rows[-1]["time"]) if rows else 0.0
         for r in new:
             r["time"] = str(float(r["time"]) + t0)

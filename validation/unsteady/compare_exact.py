@@ -8,7 +8,8 @@ DEG = math.pi / 180
 
 
 def read(path):
-    rows = list(csv.reader(l for l in open(path) if not l.startswith('#')))
+    with open(path, newline='') as f:
+        rows = list(csv.reader(f))  # one header line, then data (DESIGN.md §5)
     return [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
 
 

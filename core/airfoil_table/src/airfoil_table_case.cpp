@@ -137,7 +137,8 @@ RunStatus run_airfoil_table(RunContext& ctx) {
   s["threads"] = threads;
   s["parallel_points"] = std::min<std::size_t>(parallel_points, n);
   s["point_seconds"] = point_seconds;
-  if (spec.plots) write_table_plots(ctx.out_dir / "plots", spec, points);
+  // plots false: the CLI makes no plots at the end of the run (python/rotorflow/plot.py).
+  if (!spec.plots) s["plots"] = false;
   if (failed > 0) {
     // A C81 table has a value at every (alpha, Mach); a hole is not filled in.
     s["c81_file"] = nullptr;

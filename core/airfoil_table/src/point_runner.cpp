@@ -9,8 +9,8 @@
 #include <boost/property_tree/info_parser.hpp>
 #include <fmt/format.h>
 
+#include "rotorflow/core/csv_columns.hpp"
 #include "rotorflow/core/output.hpp"
-#include "rotorflow/core/plot_png.hpp"
 #include "rotorflow/flow/airfoil_case.hpp"
 #include "rotorflow/flow/flow_outputs.hpp"
 #include "rotorflow/flow/flow_params.hpp"
@@ -24,22 +24,6 @@ namespace pt = boost::property_tree;
 namespace {
 
 std::string shortest(double x) { return fmt::format("{}", x); }
-
-void write_average_plot(const fs::path& file, const std::vector<double>& t, const std::vector<double>& cl,
-                        const PointResult& p) {
-  PlotSpec plot;
-  plot.title = fmt::format("M {} alpha {} deg: time-accurate CL", p.mach, p.alpha_deg);
-  plot.xlabel = "t (c / a_inf)";
-  plot.ylabel = "CL";
-  const auto [lo, hi] = std::minmax_element(cl.begin(), cl.end());
-  PlotSeries history{t, cl, "CL", false, false};
-  PlotSeries mean{{p.average.t_start, p.average.t_end}, {p.average.cl, p.average.cl},
-                  fmt::format("mean {:.5f}, {} per.", p.average.cl, p.average.periods), false, false};
-  PlotSeries start{{p.average.t_start, p.average.t_start}, {*lo, *hi}, "", false, true};
-  PlotSeries end{{p.average.t_end, p.average.t_end}, {*lo, *hi}, "", false, true};
-  plot.series = {history, mean, start, end};
-  write_plot_png(file, plot);
-}
 
 // The case of one point as the airfoil kind would read it, kept in the point's
 // folder as a record (case.info: it reruns the point alone with `rotorflow
@@ -59,6 +43,7 @@ void write_point_summary(const fs::path& dir, const std::string& name, const Run
   s["status"] = to_string(o.status);
   s["wall_seconds"] = wall_seconds;
   if (!o.message.empty()) s["error"] = o.message;
+  add_csv_columns(s, dir);
   write_file_atomic(dir / "summary.json", s.dump(2) + "\n");
 }
 
@@ -168,9 +153,7 @@ PointResult run_point(const Case& table_case, const Registry& registry, const Ta
     us.steps = p.unsteady_steps;
     session.start_unsteady(us);
     // The columns of the airfoil kind's loads.csv (a fixed grid: cn = cy).
-    CsvWriter loads(udir / "loads.csv", {"s", "time", "cl", "cd", "cm", "cn", "alpha_deg"},
-                    "time-accurate rerun from the last steady iterate; s = semichords travelled, time in c/a_inf; "
-                    "cl, cd normal/along the free stream; cm about (x_ref, y_ref), nose-up; cn normal to the chord");
+    CsvWriter loads(udir / "loads.csv", {"s", "time", "cl", "cd", "cm", "cn", "alpha_deg"});
     while (session.step() < us.steps) {
       const flow::StepRecord rec = session.advance();
       time.push_back(rec.time);
@@ -213,14 +196,8 @@ PointResult run_point(const Case& table_case, const Registry& registry, const Ta
     p.error = std::string("time average: ") + e.what();
     return p;
   }
-  if (spec.plots) {
-    // The lift time history of the rerun with the averaging interval (thesis
-    // Fig. 3.4, right). A picture is a convenience: never fatal.
-    try {
-      write_average_plot(udir / "cl_history.png", time, ucl, p);
-    } catch (const std::exception&) {
-    }
-  }
+  // The lift time history with the averaging interval (thesis Fig. 3.4, right):
+  // unsteady/cl_history.png by python/rotorflow/plot.py, from loads.csv and table.csv.
   if (u.status == RunStatus::MaxIterations)
     p.error = fmt::format("time-accurate rerun: {} of {} steps reached the subiteration tolerance",
                           usummary["steps_converged"].get<int>(), usummary["steps_total"].get<int>());

@@ -3,18 +3,13 @@
 #include <fmt/format.h>
 
 #include "rotorflow/core/output.hpp"
-#include "rotorflow/core/plot_png.hpp"
 #include "rotorflow/sdk/errors.hpp"
 
 namespace rotorflow::airfoil_table {
 
 void write_table_csv(const std::filesystem::path& file, const TableSpec& spec, const std::vector<PointResult>& points) {
+  // Column meanings: summary.json → columns (DESIGN.md §5, csv_columns.cpp).
   std::string text =
-      "# airfoil table " + spec.airfoil_name +
-      ": cl, cd, cm (quarter chord, nose-up) per point; status converged | max_iterations (last steady iterate) | "
-      "averaged (time-accurate rerun, thesis 3.1.2) | diverged | failed; iterations = steady iterations; steady_check = verdict on a max_iterations steady history (settled, residual_falling, cl_shrinking, oscillating, drifting; - when not checked); rerun = time-accurate rerun: - none, averaged, refused / diverged / failed (steady iterate kept); averaged "
-      "points: average_t_start/average_time in c/a_inf, average_chords = M * average_time (chords travelled), "
-      "average_periods = whole CL periods in the interval (0: plain window), cl_std over it\n"
       "mach,alpha_deg,cl,cd,cm,status,iterations,residual_drop,steady_check,rerun,averaged,unsteady_steps,dt,average_t_start,"
       "average_time,average_chords,average_periods,cl_std,wall_seconds,folder\n";
   for (const auto& p : points) {
@@ -50,43 +45,6 @@ liftingline::C81Table make_c81(const TableSpec& spec, const std::vector<PointRes
       t.cm.values[i * nm + j] = p.cm;
     }
   return t;
-}
-
-void write_table_plots(const std::filesystem::path& dir, const TableSpec& spec, const std::vector<PointResult>& points) {
-  const std::size_t na = spec.alphas_deg.size(), nm = spec.machs.size();
-  struct Coef {
-    const char* file;
-    const char* name;
-    double PointResult::*member;
-  };
-  for (const Coef& k : {Coef{"cl_alpha.png", "CL", &PointResult::cl}, Coef{"cd_alpha.png", "CD", &PointResult::cd},
-                        Coef{"cm_alpha.png", "CM (c/4)", &PointResult::cm}}) {
-    PlotSpec plot;
-    plot.title = fmt::format("{} {} against alpha", spec.airfoil_name, k.name);
-    plot.xlabel = "alpha (deg)";
-    plot.ylabel = k.name;
-    PlotSeries averaged;
-    averaged.label = "time-averaged";
-    averaged.markers = true;
-    for (std::size_t j = 0; j < nm; ++j) {
-      PlotSeries s;
-      s.label = fmt::format("M {}", spec.machs[j]);
-      for (std::size_t i = 0; i < na; ++i) {
-        const PointResult& p = points[j * na + i];
-        if (!p.has_coefficients()) continue;
-        s.x.push_back(p.alpha_deg);
-        s.y.push_back(p.*k.member);
-        if (p.averaged) {
-          averaged.x.push_back(p.alpha_deg);
-          averaged.y.push_back(p.*k.member);
-        }
-      }
-      if (!s.x.empty()) plot.series.push_back(std::move(s));
-    }
-    if (!averaged.x.empty()) plot.series.push_back(std::move(averaged));
-    if (plot.series.empty()) continue;
-    write_plot_png(dir / k.file, plot);
-  }
 }
 
 }  // namespace rotorflow::airfoil_table

@@ -38,7 +38,7 @@ ParamSchema table_schema() {
       .with_doc("CL varying less than this over the examined part counts as settled (steady)");
   s.add_int("point_threads", 1).at_least(1)
       .with_doc("solver threads of each point; the points run in parallel on the remaining threads");
-  s.add_bool("plots", true).with_doc("write plots/cl_alpha.png, cd_alpha.png, cm_alpha.png");
+  s.add_bool("plots", true).with_doc("make the plots at the end of the run (rotorflow plot: plots/cl_alpha.png, cd_alpha.png, cm_alpha.png, each averaged point's unsteady/cl_history.png)");
   return s;
 }
 

@@ -28,7 +28,8 @@ std::vector<std::map<std::string, std::string>> read_table_csv(const fs::path& f
   std::vector<std::string> header;
   std::vector<std::map<std::string, std::string>> rows;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
+    // DESIGN.md §5: one header line, then data, no comment lines.
+    EXPECT_FALSE(line.empty() || line[0] == '#') << file << ": " << line;
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
@@ -61,7 +62,7 @@ TEST(AirfoilTableCase, EntryEqualsAStandaloneAirfoilRunAndTheC81ReadsBack) {
   EXPECT_EQ(t.summary["averaged"].get<int>(), 0);  // still converging: no time-accurate rerun
   EXPECT_EQ(t.summary["failed"].get<int>(), 0);
   EXPECT_EQ(t.summary["c81_file"].get<std::string>(), "table.c81");
-  for (const char* f : {"table.csv", "table.c81", "plots/cl_alpha.png", "plots/cd_alpha.png", "plots/cm_alpha.png",
+  for (const char* f : {"table.csv", "table.c81",
                         "points/M0.60_a3.00/history.csv", "points/M0.60_a3.00/surface.csv",
                         "points/M0.60_a3.00/case.info", "points/M0.60_a3.00/summary.json"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
@@ -168,8 +169,9 @@ TEST(AirfoilTableCase, PointWithoutASteadyStateIsTimeAveraged) {
   std::string line;
   double lo = 1e9, hi = -1e9;
   int steps = 0;
+  std::getline(loads, line);
+  EXPECT_EQ(line, "s,time,cl,cd,cm,cn,alpha_deg");  // one header line, no comment (DESIGN.md §5)
   while (std::getline(loads, line)) {
-    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;
     std::stringstream ss(line);
     std::string s, time, cl;
     std::getline(ss, s, ',');
@@ -179,7 +181,6 @@ TEST(AirfoilTableCase, PointWithoutASteadyStateIsTimeAveraged) {
     if (std::stod(time) >= num(r, "average_t_start")) lo = std::min(lo, std::stod(cl)), hi = std::max(hi, std::stod(cl));
   }
   EXPECT_EQ(steps, 400);
-  EXPECT_TRUE(fs::exists(dir / "out/points/M0.80_a20.00/unsteady/cl_history.png"));
   EXPECT_GT(hi - lo, 1e-3);  // a real oscillation, not a settled flow
   EXPECT_GT(num(r, "cl"), lo);
   EXPECT_LT(num(r, "cl"), hi);

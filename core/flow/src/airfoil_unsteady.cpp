@@ -107,9 +107,7 @@ RunStatus run_airfoil_unsteady(RunContext& ctx, grid::Grid g, const FlowConditio
     subit = std::make_unique<CsvWriter>(
         ctx.out_dir / "subiterations.csv",
         std::vector<std::string>{"step", "subiteration", "res_rho", "res_rhou", "res_rhov", "res_e",
-                                 "max_res_rho", "max_i", "max_j", "res_turb", "cl", "cd", "cm"},
-        "L2 (and max) of R*/V per equation of the state before each subiteration's update; max_i, max_j: cell "
-        "of the largest density residual; res_turb: the turbulence model's R*/V; forces of that state");
+                                 "max_res_rho", "max_i", "max_j", "res_turb", "cl", "cd", "cm"});
     us.on_subiteration = [&](int step, int it, const ResidualNorms& n, double rt, const Forces& f) {
       subit->row({static_cast<double>(step), static_cast<double>(it), n.l2[0], n.l2[1], n.l2[2], n.l2[4],
                   n.max[0], static_cast<double>(n.max_i), static_cast<double>(n.max_j), rt, f.cl, f.cd, f.cm});
@@ -149,14 +147,9 @@ RunStatus run_airfoil_unsteady(RunContext& ctx, grid::Grid g, const FlowConditio
                                        ? fmt::format(", Re = {:g}, turbulence {}", fc.viscous.reynolds,
                                                      c.has("turbulence") ? c.block("turbulence").plugin : std::string("(default)"))
                                        : std::string(", Euler")));
-  CsvWriter loads(ctx.out_dir / "loads.csv", {"s", "time", "cl", "cd", "cm", "cn", "alpha_deg"},
-                  "s = semichords travelled (from the step / the gust front at the leading edge / t = 0); time "
-                  "in c/a_inf; raw coefficients (not divided by the step); cl, cd normal/along the free stream "
-                  "of flow.alpha_deg; cn normal to the (pitched) chord; cm about (x_ref, y_ref), nose-up; "
-                  "alpha_deg = geometric angle (flow.alpha_deg + pitch)");
+  CsvWriter loads(ctx.out_dir / "loads.csv", {"s", "time", "cl", "cd", "cm", "cn", "alpha_deg"});
   CsvWriter history(ctx.out_dir / "history.csv",
-                    {"step", "time", "subiterations", "residual_first", "residual_last", "gcl_defect", "wall_seconds"},
-                    "dual time stepping: L2 density residual R*/V at the first and after the last subiteration");
+                    {"step", "time", "subiterations", "residual_first", "residual_last", "gcl_defect", "wall_seconds"});
   const auto w0 = std::chrono::steady_clock::now();
   StepRecord rec;
   int max_sub = 0;

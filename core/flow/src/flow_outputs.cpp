@@ -35,9 +35,7 @@ std::vector<double> node_average(const grid::Block& g, const BlockData& b, int v
 SteadyHistory::SteadyHistory(const std::filesystem::path& file)
     : csv_(file,
            {"iteration", "time", "residual", "res_rho", "res_rhou", "res_rhov", "res_rhow", "res_e", "max_res_rho",
-            "max_block", "max_i", "max_j", "max_k", "cfl", "cl", "cd", "cm"},
-           "time = wall seconds; residuals are RMS/max of R/V (non-dimensional, rho_inf = a_inf = 1, "
-           "chord 1); residual = RMS density residual") {}
+            "max_block", "max_i", "max_j", "max_k", "cfl", "cl", "cd", "cm"}) {}
 
 void SteadyHistory::row(const IterationRecord& rec, double t) {
   const auto& n = rec.norms;
@@ -87,10 +85,7 @@ void write_fields(const std::filesystem::path& out, const grid::Grid& g, const F
     }
     grid::write_vts_grid(out / "flow.vts", g, {}, cells);
   }
-  CsvWriter surf(out / "surface.csv", {"x", "y", "z", "cp", "cf"},
-                 s.viscous() ? "wall face centres; cp = (p - p_inf) / (0.5 rho_inf V_inf^2); cf = |tau_wall| / "
-                               "(0.5 rho_inf V_inf^2), signed by the shear's component along the free stream"
-                             : "wall face centres; cp = (p - p_inf) / (0.5 rho_inf V_inf^2); cf = 0 (inviscid)");
+  CsvWriter surf(out / "surface.csv", {"x", "y", "z", "cp", "cf"});
   for (const auto& pt : s.surface()) surf.row({pt.x, pt.y, pt.z, pt.cp, pt.cf});
 }
 

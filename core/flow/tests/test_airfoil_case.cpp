@@ -225,8 +225,9 @@ TEST(AirfoilCase, UnsteadyPitchWritesLoadsAndRestarts) {
   std::ifstream loads(out_full / "loads.csv");
   std::string line, header;
   std::vector<std::string> rows;
-  while (std::getline(loads, line))
-    if (!line.empty() && line[0] != '#') (header.empty() ? header : rows.emplace_back()) = line;
+  // One header line, then data (DESIGN.md §5: no comment lines).
+  std::getline(loads, header);
+  while (std::getline(loads, line)) rows.push_back(line);
   EXPECT_EQ(header, "s,time,cl,cd,cm,cn,alpha_deg");
   ASSERT_EQ(rows.size(), 6u);
   // Last row: t = 3, s = 2 M t = 3.6, alpha = 2 + 2 sin(2 k M t) deg.

@@ -50,14 +50,12 @@ void write_file_atomic(const fs::path& path, const std::string& bytes) {
   }
 }
 
-CsvWriter::CsvWriter(const fs::path& path, const std::vector<std::string>& columns,
-                     const std::string& comment)
+CsvWriter::CsvWriter(const fs::path& path, const std::vector<std::string>& columns)
     : path_(path), columns_(columns.size()) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   out_.open(path);
   if (!out_) throw IoError("cannot write " + path.string());
-  if (!comment.empty()) out_ << "# " << comment << "\n";
   for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
   out_ << "\n";
 }

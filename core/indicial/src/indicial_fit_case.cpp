@@ -100,12 +100,12 @@ RunStatus run(RunContext& ctx) {
     const std::string what = spec.form == SeriesForm::Lift     ? "Eq. 4.1 (thesis)"
                              : spec.form == SeriesForm::Moment ? "Eq. 4.2 (thesis)"
                                                                : "Y(1 - sum A_i exp(-b_i s))";
-    write_file_atomic(ctx.out_dir / "coefficients.csv",
-                      coefficients_csv(fit, fmt::format("{} fitted to '{}' of {}{}", what, in.text("column"),
-                                                        file.string(), step > 0 ? ", per radian of the step" : "")));
+    write_file_atomic(ctx.out_dir / "coefficients.csv", coefficients_csv(fit));
+    // What was fitted to what (the CSV itself carries no comment line, DESIGN.md §5).
+    ctx.summary["fitted"] = fmt::format("{} fitted to '{}' of {}{}", what, in.text("column"), file.string(),
+                                        step > 0 ? ", per radian of the step" : "");
     if (c.params("output").flag("fit_curve")) {
-      CsvWriter w(ctx.out_dir / "fit.csv", {"s", "data", "fit", "error"}, "s in semichords; data and fit per radian "
-                                                                          "when input.step_deg > 0");
+      CsvWriter w(ctx.out_dir / "fit.csv", {"s", "data", "fit", "error"});
       for (std::size_t k = 0; k < s.size(); ++k) {
         const double f = fit.evaluate(s[k]);
         w.row({s[k], y[k], f, f - y[k]});
@@ -142,7 +142,7 @@ nlohmann::json coefficients_json(const FitResult& f) {
   return j;
 }
 
-std::string coefficients_csv(const FitResult& f, const std::string& comment) {
+std::string coefficients_csv(const FitResult& f) {
   std::string head, row;
   for (std::size_t i = 0; i < f.a.size(); ++i) {
     head += fmt::format("{}A_{},b_{}", i ? "," : "", i + 1, i + 1);
@@ -150,7 +150,7 @@ std::string coefficients_csv(const FitResult& f, const std::string& comment) {
   }
   head += ",T,nc_amplitude,steady_value";
   row += fmt::format(",{:.10g},{:.10g},{:.10g}", f.t_nc, f.nc_amplitude, f.steady_value);
-  return "# " + comment + "\n" + head + "\n" + row + "\n";
+  return head + "\n" + row + "\n";
 }
 
 CaseKind indicial_fit_case_kind() {

@@ -76,11 +76,11 @@ TEST_F(CaseFixture, FitsALoadsFileAndWritesTableShapedCoefficients) {
   EXPECT_DOUBLE_EQ(co["initial_value"].get<double>(), 8.0);
   EXPECT_EQ(summary["samples"].get<int>(), 1201);  // s >= 0 only
   std::ifstream in(dir / "out" / "coefficients.csv");
-  std::string comment, header, row;
-  std::getline(in, comment);
+  std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  EXPECT_EQ(comment.rfind("# Eq. 4.1", 0), 0u) << comment;
+  // No comment line (DESIGN.md §5): what was fitted is in the summary.
+  EXPECT_EQ(summary["fitted"].get<std::string>().rfind("Eq. 4.1", 0), 0u) << summary["fitted"];
   EXPECT_EQ(header, "A_1,b_1,A_2,b_2,T,nc_amplitude,steady_value");
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), 6);
   EXPECT_TRUE(fs::exists(dir / "out" / "fit.csv"));

@@ -164,10 +164,7 @@ RunStatus run_rotor(RunContext& ctx) {
   const RotorLiftingLine rll(rd, airfoil, o);
   const RotorAirloads a = rll.solve(op);
 
-  CsvWriter csv(ctx.out_dir / "airloads.csv", {"r_R", "psi_deg", "M2cn", "M2cm", "M2cc", "alpha_eff_deg", "inflow"},
-                "sectional airloads: M2cn = N'/(0.5 rho a^2 c), M2cm = M'/(0.5 rho a^2 c^2) about the quarter chord "
-                "nose-up positive, M2cc chord force positive aft; inflow = total lambda (Omega R units), "
-                "psi = 0 aft, counter-clockwise");
+  CsvWriter csv(ctx.out_dir / "airloads.csv", {"r_R", "psi_deg", "M2cn", "M2cm", "M2cc", "alpha_eff_deg", "inflow"});
   for (int k = 0; k < a.n_psi; ++k)
     for (int i = 0; i < a.n_r; ++i) {
       const std::size_t j = static_cast<std::size_t>(k) * a.n_r + i;

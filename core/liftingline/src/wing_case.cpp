@@ -76,9 +76,7 @@ RunStatus run_wing(RunContext& ctx) {
   const SpanSpacing spacing = a.text("spacing") == "uniform" ? SpanSpacing::Uniform : SpanSpacing::Cosine;
   const WingSolution s = solve_wing(w, panels, spacing, f.real("alpha_deg"), f.real("mach"));
 
-  CsvWriter csv(ctx.out_dir / "sections.csv", {"eta", "y", "chord", "gamma", "cl", "cl_over_CL"},
-                "Weissinger-L spanwise loading; lengths in mean geometric chords, gamma in V*c_mean, "
-                "eta = 2y/b at the strip control points");
+  CsvWriter csv(ctx.out_dir / "sections.csv", {"eta", "y", "chord", "gamma", "cl", "cl_over_CL"});
   for (const WingSection& sec : s.sections) csv.row({sec.eta, sec.y, sec.chord, sec.gamma, sec.cl, sec.cl_over_CL});
   csv.flush();
 

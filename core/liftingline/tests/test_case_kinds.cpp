@@ -51,7 +51,7 @@ std::vector<std::vector<double>> read_csv(const fs::path& p, std::string* header
   std::string line;
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
+    EXPECT_FALSE(line.empty() || line[0] == '#') << p << ": " << line;  // DESIGN.md §5
     if (std::isalpha(static_cast<unsigned char>(line[0]))) {
       if (header) *header = line;
       continue;

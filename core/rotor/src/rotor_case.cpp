@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "rotorflow/core/output.hpp"
-#include "rotorflow/core/plot_png.hpp"
 #include "rotorflow/liftingline/c81_table.hpp"
 #include "rotorflow/liftingline/inflow.hpp"
 #include "rotorflow/rotor/lifting_line_aerodynamics.hpp"
@@ -335,39 +334,7 @@ RunStatus run_rotor(RunContext& ctx) {
           w.row({al.r_R[ir], al.psi_deg[ip], al.m2cn[j], al.m2cm[j], al.m2cc[j]});
         }
     }
-    {
-      // Trim convergence (Eqs. 3.6, 3.7) and the tip response.
-      std::filesystem::create_directories(ctx.out_dir / "plots");
-      PlotSpec p;
-      p.title = "Coupled trim convergence";
-      p.xlabel = "coupling iteration";
-      p.ylabel = "residual";
-      p.log_y = true;
-      PlotSeries tr, rr, ir;
-      tr.label = "trim residual (Eq. 3.7)", rr.label = "response residual (Eq. 3.6)", ir.label = "inflow residual";
-      for (const TrimIteration& t : res.history) {
-        const double k = t.iteration;
-        tr.x.push_back(k), tr.y.push_back(std::max(t.trim_residual, 1e-16));
-        rr.x.push_back(k), rr.y.push_back(std::max(t.response_residual, 1e-16));
-        ir.x.push_back(k), ir.y.push_back(std::max(t.inflow_residual, 1e-16));
-      }
-      p.series = {tr, rr, ir};
-      write_plot_png(ctx.out_dir / "plots" / "trim_convergence.png", p);
-      PlotSpec q;
-      q.title = "Blade tip response";
-      q.xlabel = "azimuth (deg)";
-      q.ylabel = "flap w / R, lag v / R, torsion (rad)";
-      PlotSeries fw, lv, tp;
-      fw.label = "flap w/R", lv.label = "lag v/R", tp.label = "elastic torsion (rad)";
-      for (std::size_t ip = 0; ip < np; ++ip) {
-        const double psi = resp.psi[ip] / kDeg;
-        fw.x.push_back(psi), fw.y.push_back(resp.values[(2 * np + ip) * ns + ns - 1] / R);
-        lv.x.push_back(psi), lv.y.push_back(resp.values[(1 * np + ip) * ns + ns - 1] / R);
-        tp.x.push_back(psi), tp.y.push_back(resp.values[(3 * np + ip) * ns + ns - 1]);
-      }
-      q.series = {fw, lv, tp};
-      write_plot_png(ctx.out_dir / "plots" / "tip_response.png", q);
-    }
+    // Trim convergence and tip response plots: python/rotorflow/plot.py, from trim.csv and response.csv.
     nlohmann::json& s = ctx.summary;
     const std::vector<double> beta = rotor::tip_flapping(resp, R, rd.hub.articulated ? rd.hub.hinge_offset : 0.0);
     s["ct"] = res.hub.fz / f_scale;
@@ -391,14 +358,7 @@ RunStatus run_rotor(RunContext& ctx) {
     const RotorHubLoads ah = aero->aerodynamic_hub_loads(res.controls, resp);
     s["aero_hub_mean"] = {{"Fx_N", ah.fx}, {"Fy_N", ah.fy}, {"Fz_N", ah.fz},
                           {"Mx_Nm", ah.mx}, {"My_Nm", ah.my}, {"Mz_Nm", ah.mz}};
-    s["columns"] = {
-        {"trim.csv", "controls (deg), residuals F_i (non-dimensional: wind tunnel (C_T - C_T*)/sigma, beta1c, beta1s "
-                     "(rad) or hub moments / (rho pi R^3 (Omega R)^2 sigma); propulsive forces / W, moments / (W R)), "
-                     "trim residual Eq. 3.7, response residual Eq. 3.6, inflow residual (momentum target minus state after the inflow iteration), jacobian (1: formed)"},
-        {"response.csv", "blade tip flap w (m, up), lag v (m, lead), elastic torsion (deg, nose up) vs azimuth"},
-        {"hub_loads.csv", "fixed-frame hub loads of all blades by force summation, x aft, y starboard, z up, N and N m"},
-        {"airloads.csv", "M^2 Cn, M^2 Cm (quarter chord), M^2 Cc (aft) per unit span at r/R, section frame "
-                         "(blade_element: deformed section; small_angle: undeformed)"}};
+    // Column meanings and units: summary.json → columns (core/framework csv_columns.cpp).
     for (const char* f : {"trim.csv", "response.csv", "hub_loads.csv", "airloads.csv"}) s["outputs"].push_back(f);
     ctx.progress.message(fmt::format("trim {}: theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, alpha_s {:.4f}, phi_s {:.4f} deg; "
                                      "C_T/sigma {:.5f}; trim residual {:.2e}, response residual {:.2e}, {} iterations",

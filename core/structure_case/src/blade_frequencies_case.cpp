@@ -138,8 +138,7 @@ RunStatus run_blade_frequencies(RunContext& ctx) {
   // each mode as the plugin normalises it (mass-normalised: phi^T M phi = 1).
   if (!modes.shapes.empty()) {
     std::ostringstream csv;
-    csv << "# mode shapes at rotor speed " << rotor.omega << " rad/s, mass-normalised (phi^T M phi = 1, SI units)\n"
-        << "mode,label,r_m,u,v,w,phi,dv_dr,dw_dr\n";
+    csv << "mode,label,r_m,u,v,w,phi,dv_dr,dw_dr\n";
     for (std::size_t i = 0; i < modes.shapes.size(); ++i)
       for (std::size_t k = 0; k < modes.stations.size(); ++k) {
         const double* q = &modes.shapes[i][6 * k];
@@ -155,8 +154,7 @@ RunStatus run_blade_frequencies(RunContext& ctx) {
   const int points = int(an.integer("fan_points"));
   if (points > 0 && rotor.omega > 0) {
     std::ostringstream csv;
-    csv << "# fan plot: natural frequencies against rotor speed; omega_ratio = Omega / " << rotor.omega
-        << " rad/s\nomega_ratio,omega_rad_s,mode,label,frequency_hz,frequency_per_rev_nominal\n";
+    csv << "omega_ratio,omega_rad_s,mode,label,frequency_hz,frequency_per_rev_nominal\n";
     auto fan_model = c.create<StructuralModel>(ctx.registry, "structure");
     for (int p = 0; p < points; ++p) {
       const double ratio = points == 1 ? 1.0 : an.real("fan_max_ratio") * p / (points - 1);

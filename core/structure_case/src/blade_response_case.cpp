@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "rotorflow/core/output.hpp"
-#include "rotorflow/core/plot_png.hpp"
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/sdk/structure/blade_loads.hpp"
 
@@ -145,8 +144,7 @@ RunStatus run_blade_response(RunContext& ctx) {
   const std::size_t nst = resp.stations.size(), np = resp.psi.size();
 
   {
-    CsvWriter w(ctx.out_dir / "response.csv", {"r_m", "psi_deg", "u_m", "v_m", "w_m", "phi_rad", "dv_dr", "dw_dr"},
-                "periodic blade response (finite element in time), SI units; v positive lead, w up, phi nose up");
+    CsvWriter w(ctx.out_dir / "response.csv", {"r_m", "psi_deg", "u_m", "v_m", "w_m", "phi_rad", "dv_dr", "dw_dr"});
     for (std::size_t ip = 0; ip < np; ++ip)
       for (std::size_t is = 0; is < nst; ++is) {
         std::vector<double> row = {resp.stations[is], resp.psi[ip] / kDeg};
@@ -158,9 +156,7 @@ RunStatus run_blade_response(RunContext& ctx) {
     std::vector<std::string> cols = {"r_m", "psi_deg"};
     for (const char* n : kLoadNames) cols.push_back(n);
     for (const char* n : {"flap_moment_curvature_Nm", "lag_moment_curvature_Nm", "torsion_curvature_Nm"}) cols.push_back(n);
-    CsvWriter w(ctx.out_dir / "sectional_loads.csv", cols,
-                "sectional loads by force summation (outboard on inboard part, blade frame: radial, lead, up; "
-                "flap moment = EI w'', lag moment = EI v''), and by the curvature method");
+    CsvWriter w(ctx.out_dir / "sectional_loads.csv", cols);
     for (std::size_t ip = 0; ip < np; ++ip)
       for (std::size_t is = 0; is < nst; ++is) {
         std::vector<double> row = {loads.stations[is], loads.psi[ip] / kDeg};
@@ -173,8 +169,7 @@ RunStatus run_blade_response(RunContext& ctx) {
   {
     std::vector<std::string> cols = {"psi_deg"};
     for (const char* n : kLoadNames) cols.push_back(n);
-    CsvWriter w(ctx.out_dir / "root_loads.csv", cols,
-                fmt::format("loads of one blade at its root (r = {:.6g} m), force summation", loads.stations[0]));
+    CsvWriter w(ctx.out_dir / "root_loads.csv", cols);
     std::vector<double> mean(6, 0.0);
     for (std::size_t ip = 0; ip < np; ++ip) {
       std::vector<double> row = {loads.psi[ip] / kDeg};
@@ -195,9 +190,7 @@ RunStatus run_blade_response(RunContext& ctx) {
   {
     std::vector<std::string> cols = {"psi_deg"};
     for (const char* n : kHubNames) cols.push_back(n);
-    CsvWriter w(ctx.out_dir / "hub_loads.csv", cols,
-                fmt::format("hub loads of {} blades, fixed frame (x aft, y starboard, z up), about the hub centre",
-                            rotor.blades));
+    CsvWriter w(ctx.out_dir / "hub_loads.csv", cols);
     for (std::size_t ip = 0; ip < np; ++ip) {
       std::vector<double> row = {loads.psi[ip] / kDeg};
       for (std::size_t q = 0; q < 6; ++q) row.push_back(loads.hub[q * np + ip]);
@@ -209,8 +202,7 @@ RunStatus run_blade_response(RunContext& ctx) {
       hc.push_back(std::string(n) + "_sin");
       hc.push_back(std::string(n) + "_amplitude");
     }
-    CsvWriter hw(ctx.out_dir / "hub_harmonics.csv", hc,
-                 "hub load harmonics per rev: f = a0 + sum(a_n cos n psi + b_n sin n psi)");
+    CsvWriter hw(ctx.out_dir / "hub_harmonics.csv", hc);
     for (std::size_t h = 0; h < hh[0].cos.size(); ++h) {
       std::vector<double> row = {double(h)};
       for (std::size_t q = 0; q < 6; ++q) {
@@ -252,41 +244,7 @@ RunStatus run_blade_response(RunContext& ctx) {
   for (const char* f : {"response.csv", "sectional_loads.csv", "root_loads.csv", "hub_loads.csv", "hub_harmonics.csv"})
     s["outputs"].push_back(f);
 
-  // The vibratory hub loads over one revolution (mean removed).
-  PlotSpec p;
-  p.title = fmt::format("Hub loads, {} blades (mean removed)", rotor.blades);
-  p.xlabel = "azimuth (deg)";
-  p.ylabel = "N, N m";
-  for (std::size_t q = 0; q < 6; ++q) {
-    PlotSeries ser;
-    ser.label = kHubNames[q];
-    for (std::size_t ip = 0; ip < np; ++ip) {
-      ser.x.push_back(loads.psi[ip] / kDeg);
-      ser.y.push_back(loads.hub[q * np + ip] - hh[q].cos[0]);
-    }
-    p.series.push_back(ser);
-  }
-  std::filesystem::create_directories(ctx.out_dir / "plots");
-  write_plot_png(ctx.out_dir / "plots" / "hub_loads.png", p);
-  // Root moments of one blade: force summation and curvature method.
-  PlotSpec rp;
-  rp.title = fmt::format("Root moments of one blade (r = {:.3g} m)", loads.stations[0]);
-  rp.xlabel = "azimuth (deg)";
-  rp.ylabel = "N m";
-  const char* labels[6] = {"flap, force summation", "lag, force summation", "torsion, force summation",
-                           "flap, curvature", "lag, curvature", "torsion, curvature"};
-  for (std::size_t k = 0; k < 6; ++k) {
-    PlotSeries ser;
-    ser.label = labels[k];
-    ser.markers = k >= 3;
-    for (std::size_t ip = 0; ip < np; ++ip) {
-      ser.x.push_back(loads.psi[ip] / kDeg);
-      const std::size_t q = k < 3 ? std::size_t(k == 2 ? 3 : 4 + k) : 0;
-      ser.y.push_back(k < 3 ? loads.sectional[(q * np + ip) * nst] : loads.curvature[((k - 3) * np + ip) * nst]);
-    }
-    rp.series.push_back(ser);
-  }
-  write_plot_png(ctx.out_dir / "plots" / "root_moments.png", rp);
+  // Plots (hub loads, root moments): python/rotorflow/plot.py, from the CSVs.
   return RunStatus::Converged;
 }
 

@@ -65,15 +65,18 @@ TEST(BladeFrequenciesCase, UniformRotatingCantileverNondimensional) {
   std::ifstream fan(r.out / "fan_plot.csv");
   std::string line;
   int rows = 0;
-  while (std::getline(fan, line)) rows += line.empty() || line[0] == '#' ? 0 : 1;
+  std::getline(fan, line);
+  EXPECT_EQ(line.rfind("omega_ratio,", 0), 0u) << line;  // the header first: no comment line
+  for (rows = 1; std::getline(fan, line);) rows += 1;
   EXPECT_EQ(rows, 1 + 4 * 3);  // header + speeds x modes
   // Mode shapes: 3 modes x 21 stations; the first flap mode is zero at the
   // clamped root and largest at the tip.
   std::ifstream shapes(r.out / "mode_shapes.csv");
   rows = 0;
   double w_root = 1, w_tip = 0;
+  std::getline(shapes, line);
+  EXPECT_EQ(line.rfind("mode,label,", 0), 0u) << line;
   while (std::getline(shapes, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0) continue;
     ++rows;
     std::vector<double> v;
     std::stringstream ss(line);

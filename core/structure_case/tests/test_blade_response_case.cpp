@@ -88,14 +88,15 @@ TEST(BladeResponseCase, UniformBladeHubMeansAndFilter) {
   EXPECT_GT(s["hub_vibratory"]["Fz_N"].get<double>(), 1.0);
   // Centrifugal tension at the root: Omega^2 m (R^2 - r0^2) / 2.
   EXPECT_NEAR(s["root_loads_mean"]["radial_N"].get<double>(), 27.0 * 27 * 10 * (64 - 0.16) / 2, 1e-3);
-  for (const char* f : {"response.csv", "sectional_loads.csv", "root_loads.csv", "hub_loads.csv", "hub_harmonics.csv",
-                        "plots/hub_loads.png"})
+  for (const char* f : {"response.csv", "sectional_loads.csv", "root_loads.csv", "hub_loads.csv", "hub_harmonics.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   // sectional_loads.csv: 72 azimuths x 21 stations + header.
   std::ifstream csv(out / "sectional_loads.csv");
   std::string line;
   int rows = 0;
-  while (std::getline(csv, line)) rows += line.empty() || line[0] == '#' ? 0 : 1;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("r_m,psi_deg,", 0), 0u) << line;  // the header first: no comment line
+  for (rows = 1; std::getline(csv, line);) rows += 1;
   EXPECT_EQ(rows, 1 + 72 * 21);
 }
 
@@ -168,8 +169,8 @@ TEST(BladeResponseCase, LinearisedForceSummationZeroHingeMomentsOnUh60a) {
   std::ifstream csv(out / "root_loads.csv");
   std::string line;
   double flap = 0, lag = 0, shear = 0;
+  std::getline(csv, line);  // header
   while (std::getline(csv, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'p') continue;
     std::stringstream ss(line);
     std::vector<double> v;
     for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));

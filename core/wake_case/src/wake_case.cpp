@@ -131,9 +131,7 @@ RunStatus run_wake(RunContext& ctx) {
   const Evaluation result = evaluate(*inducer, segments, targets, gradient);
 
   {
-    CsvWriter csv(ctx.out_dir / "velocities.csv", {"x", "y", "z", "u", "v", "w"},
-                  fmt::format("wake: induced velocity of {} segments, plugin {}", segments.size(),
-                              c.block("wake").plugin));
+    CsvWriter csv(ctx.out_dir / "velocities.csv", {"x", "y", "z", "u", "v", "w"});
     for (std::size_t i = 0; i < targets.size(); ++i)
       csv.row({targets.x[i], targets.y[i], targets.z[i], result.velocity.u[i], result.velocity.v[i],
                result.velocity.w[i]});

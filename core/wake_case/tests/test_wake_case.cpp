@@ -47,7 +47,8 @@ std::vector<std::vector<double>> read_csv(const fs::path& p) {
   std::string line;
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+    EXPECT_FALSE(line.empty() || line[0] == '#') << p << ": " << line;  // DESIGN.md §5
+    if (line[0] == 'x') continue;  // the header
     std::vector<double> r;
     std::stringstream ss(line);
     std::string cell;

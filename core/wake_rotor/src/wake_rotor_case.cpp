@@ -234,12 +234,7 @@ RunStatus run_wake_rotor(RunContext& ctx) {
   s["wake_model"] = model_name;
   s["wake_inducer"] = inducer_name;
   s["wake_segments_per_azimuth"] = static_cast<long long>(g.blades) * g.filaments * g.n_age;
-  s["columns"] = {{"wake.csv", "blade, filament (0 tip, 1 root), age_deg (deg), x, y, z (m; hub frame of DESIGN.md §5: x forward, "
-                               "y advancing side, z up; blade 0 at psi = 0, i.e. at x = -R), gamma (m^2/s), core_radius (m)"},
-                  {"tip_vortex.csv", "age_deg, r_R (radius / R), z_R_below (depth below the release point / R, positive down)"},
-                  {"wake_history.csv", "coupling_iteration, iteration, rms_change_R (RMS change of the free nodes between PIPC iterations, R), every wake solve"},
-                  {"coupling.csv", "iteration, ct, wake_iterations, wake_rms_change_R, wake_converged (1/0)"},
-                  {"airloads.csv", "r_R, psi_deg, M2cn, M2cm, M2cc, gamma (Omega R^2), inflow (total lambda, Omega R)"}};
+  // Column meanings and units: summary.json → columns (core/framework csv_columns.cpp).
 
   const Params& ref = c.params("reference");
   if (!ref.text("tip_vortex_csv").empty()) {
@@ -248,7 +243,6 @@ RunStatus run_wake_rotor(RunContext& ctx) {
     CsvWriter t(ctx.out_dir / "tip_vortex_vs_data.csv", {"quantity", "age_deg", "measured", "computed", "error"});
     for (const auto& r : cmp.rows)
       t.row({r.quantity == "r_over_R" ? 0.0 : 1.0, r.age_deg, r.measured, r.computed, r.computed - r.measured});
-    s["columns"]["tip_vortex_vs_data.csv"] = "quantity (0: r/R, 1: z/R below the rotor), age_deg, measured, computed, error";
     s["tip_r_max_abs_error"] = cmp.r_max_abs;
     s["tip_r_rms_error"] = cmp.r_rms;
     s["tip_z_max_abs_error"] = cmp.z_max_abs;

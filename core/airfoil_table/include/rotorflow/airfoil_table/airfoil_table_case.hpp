@@ -19,7 +19,7 @@
 // the time-accurate fallback) are not accepted. The motion, indicial and gust
 // blocks are not part of a table.
 //
-// Outputs (in --out DIR): table.csv, the C81 file, plots/*_alpha.png,
+// Outputs (in --out DIR): table.csv, the C81 file, plots/*_alpha.png (by `rotorflow plot`),
 // points/<M.._a..>/ (each point's airfoil outputs and summary.json, and
 // unsteady/ for time-averaged points), and summary.json keys points, converged,
 // max_iterations, averaged, failed, rerun_refused, rerun_failed, c81_file (null

@@ -6,8 +6,9 @@
 //    whole CL periods in it and the CL standard deviation;
 //  - the C81 file (lifting-line writer, liftingline::write_c81), written only
 //    when every point has coefficients;
-//  - plots/cl_alpha.png, cd_alpha.png, cm_alpha.png (one curve per Mach,
-//    time-averaged points marked).
+//  - the plots (cl_alpha.png, cd_alpha.png, cm_alpha.png, each averaged
+//    point's cl_history.png) are drawn from table.csv and the points' loads.csv
+//    by python/rotorflow/plot.py (`rotorflow plot`).
 #include <filesystem>
 #include <vector>
 
@@ -22,7 +23,5 @@ void write_table_csv(const std::filesystem::path& file, const TableSpec& spec, c
 
 // The C81 table of the points (all must have coefficients).
 liftingline::C81Table make_c81(const TableSpec& spec, const std::vector<PointResult>& points);
-
-void write_table_plots(const std::filesystem::path& dir, const TableSpec& spec, const std::vector<PointResult>& points);
 
 }  // namespace rotorflow::airfoil_table

@@ -11,11 +11,12 @@ namespace rotorflow {
 // Writes `bytes` to `path` atomically. Throws IoError naming the file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& bytes);
 
-// Streams rows to a CSV file; header first. Throws IoError if it cannot open.
+// Streams rows to a CSV file: one header line, then data, no comment lines
+// (DESIGN.md §5). What the columns mean goes to summary.json → columns, from
+// the dictionary in csv_columns.hpp. Throws IoError if it cannot open.
 class CsvWriter {
  public:
-  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns,
-            const std::string& comment = "");
+  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
   void row(const std::vector<double>& values);
   void flush() { out_.flush(); }
 

@@ -27,7 +27,7 @@ namespace rotorflow::indicial {
 CaseKind indicial_fit_case_kind();
 // The coefficients of a fit as summary.json writes them.
 nlohmann::json coefficients_json(const FitResult& fit);
-// "A_1,b_1,...,A_N,b_N,T,nc_amplitude,steady_value" header and row, with a comment line.
-std::string coefficients_csv(const FitResult& fit, const std::string& comment);
+// "A_1,b_1,...,A_N,b_N,T,nc_amplitude,steady_value" header and row (what was fitted: summary.json → fitted).
+std::string coefficients_csv(const FitResult& fit);
 
 }  // namespace rotorflow::indicial

@@ -26,7 +26,7 @@
 // Outputs: response.csv (u, v, w, phi, v', w' over r and psi),
 // sectional_loads.csv (force summation and curvature method over r and psi),
 // root_loads.csv, hub_loads.csv (fixed frame) and hub_harmonics.csv,
-// plots/hub_loads.png, plots/root_moments.png; summary.json: hub_mean, hub_vibratory (amplitudes at
+// (plots by `rotorflow plot`: hub_loads.png, root_moments.png); summary.json: hub_mean, hub_vibratory (amplitudes at
 // N_b/rev), hub_filter_leak, root_loads_mean, tip_flap_harmonics_m,
 // newton_iterations, frequencies_per_rev, mode_labels and,
 // for quasi_steady, lock_number.

@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""The output contract of DESIGN.md §5 on demo-size runs of several case kinds,
+read as a user's tools read it (Python's stdlib csv module, no options):
+
+  outputs: every *.csv (also in sub-folders) is one header line, then data; no
+           line starts with '#'; every row has the header's length; summary.json
+           has `columns` with every column of every CSV of its folder, each with a
+           description (no "(undocumented)").
+  plots:   `rotorflow plot` (matplotlib) on the same folders makes the expected
+           PNGs; with no interpreter that has matplotlib a run still succeeds
+           and says so in one line. Exit 77 (skipped) without matplotlib.
+
+Usage: test_outputs.py outputs|plots EXE SOURCE_DIR WORK_DIR
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+# (name, case file, --set overrides): small versions of shipped cases, seconds each.
+RUNS = [
+    ("demo", "cases/demo.info", ["solver.max_iterations=400"]),
+    ("wing", "cases/wing_elliptic_weissinger.info", []),
+    ("wake", "cases/wake_ring_direct.info", []),
+    ("frequencies", "cases/uh60a_frequencies.info", ["analysis.fan_points=3", "structure.elements=10"]),
+    ("blade_response", "cases/blade_response_uniform.info", []),
+    ("rotor_ll", "cases/rotor_ll_hover_ideal_twist.info", []),
+    ("prescribed_wake", "cases/caradonna_tung_prescribed_wake.info",
+     ["wake.turns=2", "coupling.max_iterations=2"]),
+]
+
+# Plots each run must have (when matplotlib is there).
+PLOTS = {
+    "demo": ["convergence.png", "forces.png", "cp.png"],
+    "wing": ["spanwise_loading.png"],
+    "frequencies": ["fan_plot.png", "mode_shapes.png"],
+    "blade_response": ["tip_response.png", "hub_loads.png", "root_moments.png"],
+    "rotor_ll": ["airloads_M2cn.png", "airloads_map.png"],
+    "prescribed_wake": ["wake_geometry.png", "tip_vortex.png", "coupling_convergence.png", "airloads_M2cn.png"],
+}
+
+failures = []
+
+
+def fail(msg):
+    failures.append(msg)
+    print("FAIL: " + msg)
+
+
+def run(exe, source, work, name, case, sets, extra=(), env=None):
+    out = os.path.join(work, name)
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [exe, "run", os.path.join(source, case), "--out", out, "--threads", "1"]
+    for s in sets:
+        cmd += ["--set", s]
+    cmd += list(extra)
+    p = subprocess.run(cmd, cwd=source, capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        fail(f"{name}: {' '.join(cmd)} exited {p.returncode}\n{p.stdout}\n{p.stderr}")
+    return out, p
+
+
+def check_csv(path):
+    with open(path, newline="") as f:
+        text = f.read()
+    for i, line in enumerate(text.splitlines()):
+        if line.startswith("#"):
+            fail(f"{path}:{i + 1}: comment line {line[:60]!r}")
+            return None
+    rows = list(csv.reader(text.splitlines()))
+    if not rows:
+        fail(f"{path}: empty")
+        return None
+    header = rows[0]
+    for c in header:
+        try:
+            float(c)
+            fail(f"{path}: header cell {c!r} is a number (no header line?)")
+        except ValueError:
+            pass
+    if len(set(header)) != len(header) or any(not c for c in header):
+        fail(f"{path}: header {header} has empty or repeated names")
+    for i, r in enumerate(rows[1:], start=2):
+        if len(r) != len(header):
+            fail(f"{path}:{i}: {len(r)} cells, header has {len(header)}")
+            break
+    # pandas.read_csv / DictReader without options: the header gives the keys.
+    with open(path, newline="") as f:
+        first = next(csv.DictReader(f), None)
+    if first is not None and list(first.keys()) != header:
+        fail(f"{path}: DictReader keys {list(first.keys())} != header")
+    return header
+
+
+def check_folder(folder):
+    """Every CSV of `folder` and of its sub-folders; summary.json columns where
+    the folder has a summary."""
+    for root, _, files in os.walk(folder):
+        csvs = sorted(f for f in files if f.endswith(".csv"))
+        headers = {f: check_csv(os.path.join(root, f)) for f in csvs}
+        if not csvs or "summary.json" not in files:
+            continue
+        with open(os.path.join(root, "summary.json")) as f:
+            summary = json.load(f)
+        cols = summary.get("columns")
+        if not isinstance(cols, dict):
+            fail(f"{root}/summary.json: no columns object")
+            continue
+        for f, header in headers.items():
+            entry = cols.get(f)
+            if not isinstance(entry, dict):
+                fail(f"{root}/summary.json: columns has no object for {f}")
+                continue
+            for c in header or []:
+                d = entry.get(c)
+                if not isinstance(d, str) or not d or d == "(undocumented)":
+                    fail(f"{root}/summary.json: columns.{f}.{c} = {d!r} (document it in core/framework/src/csv_columns.cpp)")
+
+
+def png_ok(path):
+    try:
+        with open(path, "rb") as f:
+            return f.read(8) == b"\x89PNG\r\n\x1a\n" and os.path.getsize(path) > 5000
+    except OSError:
+        return False
+
+
+def has_matplotlib():
+    for py in [os.environ.get("ROTORFLOW_PYTHON")] if os.environ.get("ROTORFLOW_PYTHON") else ["python3", "/usr/bin/python3"]:
+        try:
+            if subprocess.run([py, "-c", "import matplotlib, numpy"], capture_output=True).returncode == 0:
+                return True
+        except OSError:
+            pass
+    return False
+
+
+def main():
+    mode, exe, source, work = sys.argv[1:5]
+    os.makedirs(work, exist_ok=True)
+    if mode == "outputs":
+        for name, case, sets in RUNS:
+            out, _ = run(exe, source, work, name, case, sets, extra=["--quiet", "--no-plots"])
+            check_folder(out)
+            print(f"{name}: {len([f for f in os.listdir(out) if f.endswith('.csv')])} CSV files checked")
+    elif mode == "plots":
+        if not has_matplotlib():
+            print("skipped: no python3 with matplotlib")
+            return 77
+        for name, files in PLOTS.items():
+            out = os.path.join(work, name)
+            if not os.path.isdir(out):
+                fail(f"{name}: no output folder {out} (the outputs test runs first)")
+                continue
+            shutil.rmtree(os.path.join(out, "plots"), ignore_errors=True)
+            p = subprocess.run([exe, "plot", out], capture_output=True, text=True)
+            if p.returncode != 0:
+                fail(f"{name}: rotorflow plot exited {p.returncode}\n{p.stdout}\n{p.stderr}")
+            for f in files:
+                if not png_ok(os.path.join(out, "plots", f)):
+                    fail(f"{name}: plots/{f} missing or not a PNG")
+            print(f"{name}: {p.stdout.strip()}")
+        # The reference overlay on Cp.
+        ref = os.path.join(work, "reference_cp.dat")
+        with open(ref, "w") as f:
+            f.write("# x/c Cp\n0.0 1.0\n0.5 -0.5\n1.0 0.2\n")
+        p = subprocess.run([exe, "plot", os.path.join(work, "demo"), "--reference", ref], capture_output=True, text=True)
+        if p.returncode != 0 or not png_ok(os.path.join(work, "demo", "plots", "cp.png")):
+            fail(f"plot --reference: exit {p.returncode}\n{p.stderr}")
+        # A run where no interpreter has matplotlib: one line, and the run succeeds.
+        env = dict(os.environ, ROTORFLOW_PYTHON="/nonexistent/python3")
+        out, p = run(exe, source, work, "wing_no_matplotlib", "cases/wing_elliptic_weissinger.info", [], env=env)
+        lines = [l for l in p.stdout.splitlines() if l.startswith("plots: not made")]
+        if len(lines) != 1 or "python3-matplotlib" not in lines[0]:
+            fail(f"no matplotlib: expected one 'plots: not made' line naming python3-matplotlib, got:\n{p.stdout}")
+        p = subprocess.run([exe, "plot", out], capture_output=True, text=True, env=env)
+        if p.returncode != 1 or "matplotlib" not in p.stderr:
+            fail(f"rotorflow plot without matplotlib: exit {p.returncode}, {p.stderr!r}")
+    print(f"{len(failures)} failed" if failures else "all checks passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
