@@ -29,7 +29,28 @@ RUNS = [
     ("rotor_ll", "cases/rotor_ll_hover_ideal_twist.info", []),
     ("prescribed_wake", "cases/caradonna_tung_prescribed_wake.info",
      ["wake.turns=2", "coupling.max_iterations=2"]),
+    ("rotor", "cases/uh60a_c8534_lifting_line.info", ["output.azimuths=24", "structure.elements=8"]),
+    ("indicial_step", "cases/indicial_step_naca0012.info",
+     ["mesh.wrap=65", "mesh.normal=17", "solver.steps=20", "solver.steady_start=100", "solver.subiterations=5",
+      "output.subiterations=true"]),
+    ("indicial_fit", "cases/indicial_fit_table42_m06.info", []),
+    ("airfoil_table", "cases/airfoil_table_naca0012_euler.info",
+     ["mesh.wrap=65", "mesh.normal=17", "table.machs=0.5", "table.alphas_deg=0,4", "solver.max_iterations=200"]),
+    ("pitching", "pitching_euler.info", []),  # PITCHING below, written into the work folder
 ]
+
+# One pitch cycle (k = 0.081, M 0.6: period 64.6 c/a_inf) of the AGARD case, Euler, coarse.
+PITCHING = """; a coarse Euler pitch cycle of cases/pitching_naca0012_agard.info (tests/test_outputs.py)
+case       { name pitching_euler; kind airfoil }
+geometry   { type airfoil; airfoil naca0012_sharp }
+mesh       { type c_mesh; wrap 65; normal 17; farfield_chords 20 }
+flow       { mach 0.6; alpha_deg 0; farfield_vortex false }
+flux       { plugin roe; limiter van_leer }
+turbulence { plugin none }
+motion     { type pitch; mean_deg 4.86; amplitude_deg 2.44; reduced_frequency 0.081; pivot_x 0.25 }
+solver     { mode unsteady; dt 1.0; steps 66; order 2; subiterations 5; cfl 10; steady_start 100; residual_drop 8 }
+output     { every 100; vtk false; plot3d false }
+"""
 
 # Plots each run must have (when matplotlib is there).
 PLOTS = {
@@ -39,6 +60,11 @@ PLOTS = {
     "blade_response": ["tip_response.png", "hub_loads.png", "root_moments.png"],
     "rotor_ll": ["airloads_M2cn.png", "airloads_map.png"],
     "prescribed_wake": ["wake_geometry.png", "tip_vortex.png", "coupling_convergence.png", "airloads_M2cn.png"],
+    "rotor": ["trim_convergence.png", "tip_response.png", "hub_loads.png", "airloads_M2cn.png", "airloads_map.png"],
+    "indicial_step": ["convergence.png", "loads.png", "subiterations.png", "cp.png"],
+    "indicial_fit": ["indicial_fit.png"],
+    "airfoil_table": ["cl_alpha.png", "cd_alpha.png", "cm_alpha.png"],
+    "pitching": ["loads.png", "loops.png"],
 }
 
 failures = []
@@ -52,7 +78,12 @@ def fail(msg):
 def run(exe, source, work, name, case, sets, extra=(), env=None):
     out = os.path.join(work, name)
     shutil.rmtree(out, ignore_errors=True)
-    cmd = [exe, "run", os.path.join(source, case), "--out", out, "--threads", "1"]
+    path = os.path.join(source, case)
+    if case == "pitching_euler.info":
+        path = os.path.join(work, case)
+        with open(path, "w") as f:
+            f.write(PITCHING)
+    cmd = [exe, "run", path, "--out", out, "--threads", "1"]
     for s in sets:
         cmd += ["--set", s]
     cmd += list(extra)
