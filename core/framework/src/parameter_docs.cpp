@@ -40,7 +40,7 @@ std::string markdown_table(const ParamSchema& schema) {
                             : s.default_value ? code(format_value(*s.default_value))
                                               : "optional";
     out += "| " + code(s.name) + " | " + to_string(s.type) + " | " + cell(def) + " | " + choices_text(s) + " | " +
-           cell(s.unit) + " | " + cell(s.doc) + " |\n";
+           cell(s.unit == "-" ? "" : s.unit) + " | " + cell(s.doc) + " |\n";
   }
   return out;
 }
