@@ -79,6 +79,28 @@ TEST(Cli, DescribeShowsSchemaOrSuggests) {
   EXPECT_EQ(run("describe roe").exit_code, 2);
 }
 
+TEST(Cli, DescribeMarkdownTablesEveryPluginAndCaseKind) {
+  const Result one = run("describe --markdown turbulence/none");
+  EXPECT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_EQ(one.output, "(no parameters)\n");
+  const Result kind = run("describe --markdown case/airfoil");
+  EXPECT_EQ(kind.exit_code, 0) << kind.output;
+  EXPECT_NE(kind.output.find("| `mach` | real |"), std::string::npos) << kind.output;
+  const Result all = run("describe --markdown");
+  EXPECT_EQ(all.exit_code, 0);
+  EXPECT_EQ(all.output.rfind("# Parameters\n", 0), 0u);
+  EXPECT_NE(all.output.find("### turbulence/none"), std::string::npos);
+  EXPECT_NE(all.output.find("### case/airfoil"), std::string::npos);
+  EXPECT_EQ(all.output.find("librf_"), std::string::npos);  // no machine-dependent library paths
+}
+
+TEST(Cli, PlotOfAMissingFolderIsBadInput) {
+  const Result r = run("plot /nonexistent/out_dir");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("plot: no such output folder /nonexistent/out_dir"), std::string::npos) << r.output;
+  EXPECT_EQ(run("plot").exit_code, 2);
+}
+
 TEST(Cli, BadInputCorpusExitsTwoWithTheExpectedMessages) {
   const fs::path corpus = fs::path(ROTORFLOW_SOURCE_DIR) / "tests" / "bad_input";
   int cases = 0;

@@ -193,6 +193,26 @@ def main():
                 if not png_ok(os.path.join(out, "plots", f)):
                     fail(f"{name}: plots/{f} missing or not a PNG")
             print(f"{name}: {p.stdout.strip()}")
+        # An airfoil table with a time-averaged point (too slow to run here): the
+        # table plots and the point's CL history with its averaging interval.
+        table = os.path.join(work, "table_averaged")
+        shutil.rmtree(table, ignore_errors=True)
+        os.makedirs(os.path.join(table, "points", "M0.80_a20.00", "unsteady"))
+        cols = ("mach,alpha_deg,cl,cd,cm,status,iterations,residual_drop,steady_check,rerun,averaged,unsteady_steps,"
+                "dt,average_t_start,average_time,average_chords,average_periods,cl_std,wall_seconds,folder")
+        with open(os.path.join(table, "table.csv"), "w") as f:
+            f.write(cols + "\n0.8,10,0.9,0.05,-0.01,converged,500,8,-,-,0,0,0,0,0,0,0,0,1,M0.80_a10.00\n"
+                    "0.8,20,1.1,0.2,-0.05,averaged,3000,3,oscillating,averaged,1,400,0.1,20,20,16,3,0.05,9,M0.80_a20.00\n")
+        with open(os.path.join(table, "points", "M0.80_a20.00", "unsteady", "loads.csv"), "w") as f:
+            f.write("s,time,cl,cd,cm,cn,alpha_deg\n")
+            for k in range(400):
+                t = 0.1 * (k + 1)
+                f.write(f"{1.6 * t},{t},{1.1 + 0.05 * __import__('math').sin(t)},0.2,-0.05,1.1,20\n")
+        p = subprocess.run([exe, "plot", table], capture_output=True, text=True)
+        for f in ("plots/cl_alpha.png", "plots/cd_alpha.png", "plots/cm_alpha.png",
+                  "points/M0.80_a20.00/unsteady/cl_history.png"):
+            if p.returncode != 0 or not png_ok(os.path.join(table, f)):
+                fail(f"table_averaged: {f} missing (exit {p.returncode})\n{p.stderr}")
         # The reference overlay on Cp.
         ref = os.path.join(work, "reference_cp.dat")
         with open(ref, "w") as f:
