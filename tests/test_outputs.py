@@ -52,18 +52,18 @@ solver     { mode unsteady; dt 1.0; steps 66; order 2; subiterations 5; cfl 10; 
 output     { every 100; vtk false; plot3d false }
 """
 
-# Plots each run must have (when matplotlib is there).
+# Plots each run must have (when matplotlib is there); rotor_ll and airfoil_table
+# would repeat the airloads of `rotor` and the table of table_averaged below.
 PLOTS = {
     "demo": ["convergence.png", "forces.png", "cp.png"],
     "wing": ["spanwise_loading.png"],
+    "wake": [],
     "frequencies": ["fan_plot.png", "mode_shapes.png"],
     "blade_response": ["tip_response.png", "hub_loads.png", "root_moments.png"],
-    "rotor_ll": ["airloads_M2cn.png", "airloads_map.png"],
     "prescribed_wake": ["wake_geometry.png", "tip_vortex.png", "coupling_convergence.png", "airloads_M2cn.png"],
     "rotor": ["trim_convergence.png", "tip_response.png", "hub_loads.png", "airloads_M2cn.png", "airloads_map.png"],
     "indicial_step": ["convergence.png", "loads.png", "subiterations.png", "cp.png"],
     "indicial_fit": ["indicial_fit.png"],
-    "airfoil_table": ["cl_alpha.png", "cd_alpha.png", "cm_alpha.png"],
     "pitching": ["loads.png", "loops.png"],
 }
 
@@ -158,14 +158,16 @@ def png_ok(path):
         return False
 
 
-def has_matplotlib():
-    for py in [os.environ.get("ROTORFLOW_PYTHON")] if os.environ.get("ROTORFLOW_PYTHON") else ["python3", "/usr/bin/python3"]:
+def python_with_matplotlib():
+    """The interpreter the CLI would use (ROTORFLOW_PYTHON, python3, /usr/bin/python3), or None."""
+    env = os.environ.get("ROTORFLOW_PYTHON")
+    for py in [env] if env else ["python3", "/usr/bin/python3"]:
         try:
             if subprocess.run([py, "-c", "import matplotlib, numpy"], capture_output=True).returncode == 0:
-                return True
+                return py
         except OSError:
             pass
-    return False
+    return None
 
 
 def main():
@@ -177,22 +179,33 @@ def main():
             check_folder(out)
             print(f"{name}: {len([f for f in os.listdir(out) if f.endswith('.csv')])} CSV files checked")
     elif mode == "plots":
-        if not has_matplotlib():
+        py = python_with_matplotlib()
+        if not py:
             print("skipped: no python3 with matplotlib")
             return 77
-        for name, files in PLOTS.items():
-            out = os.path.join(work, name)
+        folders = {name: os.path.join(work, name) for name in PLOTS}
+        for name, out in folders.items():
             if not os.path.isdir(out):
                 fail(f"{name}: no output folder {out} (the outputs test runs first)")
-                continue
             shutil.rmtree(os.path.join(out, "plots"), ignore_errors=True)
-            p = subprocess.run([exe, "plot", out], capture_output=True, text=True)
-            if p.returncode != 0:
-                fail(f"{name}: rotorflow plot exited {p.returncode}\n{p.stdout}\n{p.stderr}")
+        # The demo through the CLI (`rotorflow plot`), the others in one interpreter
+        # (matplotlib is imported once: the test stays short).
+        p = subprocess.run([exe, "plot", folders["demo"]], capture_output=True, text=True)
+        if p.returncode != 0:
+            fail(f"demo: rotorflow plot exited {p.returncode}\n{p.stdout}\n{p.stderr}")
+        print(f"demo: {p.stdout.strip()}")
+        rest = [d for n, d in folders.items() if n != "demo" and os.path.isdir(d)]
+        script = ("import sys\nfrom rotorflow.plot import plot\n"
+                  "for d in sys.argv[1:]:\n    print(d, len(plot(d)), 'plots')\n")
+        env = dict(os.environ, PYTHONPATH=os.path.join(source, "python"))
+        p = subprocess.run([py, "-c", script] + rest, capture_output=True, text=True, env=env)
+        print(p.stdout.strip())
+        if p.returncode != 0 or "warning" in p.stderr:
+            fail(f"rotorflow.plot.plot: exit {p.returncode}\n{p.stderr}")
+        for name, files in PLOTS.items():
             for f in files:
-                if not png_ok(os.path.join(out, "plots", f)):
+                if not png_ok(os.path.join(folders[name], "plots", f)):
                     fail(f"{name}: plots/{f} missing or not a PNG")
-            print(f"{name}: {p.stdout.strip()}")
         # An airfoil table with a time-averaged point (too slow to run here): the
         # table plots and the point's CL history with its averaging interval.
         table = os.path.join(work, "table_averaged")

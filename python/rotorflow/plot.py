@@ -577,8 +577,7 @@ class Plotter:
                 continue
             t0 = t["average_t_start"][k]
             t1 = t0 + t["average_time"][k]
-            inside = (loads["time"] >= t0) & (loads["time"] <= t1)
-            mean = float(np.mean(loads["cl"][inside])) if inside.any() else t["cl"][k]
+            mean = t["cl"][k]  # the table's average (whole CL periods in the interval)
             fig, ax = self.figure()
             a = ax[0][0]
             a.plot(loads["time"], loads["cl"], lw=1.0, label="CL")
