@@ -104,6 +104,18 @@ class Plotter:
     def has(t, *cols):
         return t is not None and all(c in t for c in cols)
 
+    def periodic(self, psi, *ys):
+        """Azimuth series closed at 360 deg (the value at 0 repeated), as a
+        periodic rotor quantity is drawn."""
+        np = self.np
+        order = np.argsort(psi)
+        psi = np.asarray(psi)[order]
+        ys = [np.asarray(y)[order] for y in ys]
+        if len(psi) > 1 and abs(psi[0]) < 1e-9 and psi[-1] < 360 - 1e-9:
+            psi = np.append(psi, 360.0)
+            ys = [np.append(y, y[0]) for y in ys]
+        return (psi, *ys)
+
     def positive(self, y):
         y = self.np.asarray(y, dtype=float)
         return self.np.where(y > 0, y, self.np.nan)
@@ -296,8 +308,8 @@ class Plotter:
             a = ax[0][0]
             for r in stations:
                 m = np.abs(t["r_R"] - r) < 1e-9
-                order = np.argsort(t["psi_deg"][m])
-                a.plot(t["psi_deg"][m][order], t[q][m][order], lw=1.2, label=f"r/R = {r:.3g}")
+                psi, y = self.periodic(t["psi_deg"][m], t[q][m])
+                a.plot(psi, y, lw=1.2, label=f"r/R = {r:.3g}")
             a.set_xlim(0, 360)
             a.set_xticks(range(0, 361, 45))
             a.set_xlabel("azimuth ψ (deg)")
@@ -345,7 +357,7 @@ class Plotter:
         cols = [(c, l) for c, l in cols if c in t]
         fig, ax = self.figure(len(cols), 1, size=(7.5, 2 + 1.5 * len(cols)), sharex=True)
         for a, (c, label) in zip(ax[:, 0], cols):
-            a.plot(psi, t[c], lw=1.2)
+            a.plot(*self.periodic(psi, t[c]), lw=1.2)
             a.set_ylabel(label)
         ax[-1][0].set_xlim(0, 360)
         ax[-1][0].set_xticks(range(0, 361, 45))
@@ -359,16 +371,17 @@ class Plotter:
         fig, ax = self.figure(2, 1, size=(7.5, 5.5), sharex=True)
         for c in ("Fx_N", "Fy_N", "Fz_N"):
             if c in t:
-                ax[0][0].plot(t["psi_deg"], t[c] - self.np.mean(t[c]), lw=1.2,
+                ax[0][0].plot(*self.periodic(t["psi_deg"], t[c] - self.np.mean(t[c])), lw=1.2,
                               label=f"{c[:2]} (mean {self.np.mean(t[c]):.4g} N)")
         for c in ("Mx_Nm", "My_Nm", "Mz_Nm"):
             if c in t:
-                ax[1][0].plot(t["psi_deg"], t[c] - self.np.mean(t[c]), lw=1.2,
+                ax[1][0].plot(*self.periodic(t["psi_deg"], t[c] - self.np.mean(t[c])), lw=1.2,
                               label=f"{c[:2]} (mean {self.np.mean(t[c]):.4g} N m)")
         ax[0][0].set_ylabel("force - mean (N)")
         ax[1][0].set_ylabel("moment - mean (N m)")
         ax[1][0].set_xlabel("azimuth ψ (deg)")
         ax[1][0].set_xlim(0, 360)
+        ax[1][0].set_xticks(range(0, 361, 45))
         for a in ax[:, 0]:
             a.legend(loc="best")
         self.save(fig, "hub_loads.png", "fixed-frame hub loads (vibratory part)")
@@ -386,12 +399,14 @@ class Plotter:
                                     ("lag_moment_Nm", "lag_moment_curvature_Nm", "lag", "C1"),
                                     ("torsion_Nm", "torsion_curvature_Nm", "torsion", "C2")):
             if c in t:
-                a.plot(t["psi_deg"][m], t[c][m], "-", color=color, lw=1.2, label=f"{label}, force summation")
+                a.plot(*self.periodic(t["psi_deg"][m], t[c][m]), "-", color=color, lw=1.2,
+                       label=f"{label}, force summation")
             if cc in t:
                 a.plot(t["psi_deg"][m], t[cc][m], "o", color=color, ms=2.5, label=f"{label}, curvature")
         a.set_xlabel("azimuth ψ (deg)")
         a.set_ylabel("moment (N m)")
         a.set_xlim(0, 360)
+        a.set_xticks(range(0, 361, 45))
         a.legend(loc="best")
         self.save(fig, "root_moments.png", f"root moments of one blade (r = {root:.3g} m)")
 
