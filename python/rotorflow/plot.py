@@ -259,14 +259,15 @@ class Plotter:
         t = self.csv("sections.csv")
         if self.has(t, "eta", "cl_over_CL"):
             fig, ax = self.figure()
-            ax[0][0].plot(t["eta"], t["cl_over_CL"], "o-", ms=3, label="cl / CL")
-            ax[0][0].set_xlabel("eta = 2y/b")
-            ax[0][0].set_ylabel("cl / CL")
-            if "cl" in t:
-                b = ax[0][0].twinx()
-                b.plot(t["eta"], t["cl"], "s--", ms=2, color="C1", label="cl")
-                b.set_ylabel("cl", color="C1")
-                b.grid(False)
+            a = ax[0][0]
+            a.plot(t["eta"], t["cl_over_CL"], "o-", ms=3, label="cl / CL (section lift coefficient)")
+            if "chord" in t:
+                # The span load c cl / (c_mean CL): elliptic for minimum induced drag.
+                a.plot(t["eta"], t["chord"] * t["cl_over_CL"], "s-", ms=3, label="c cl / (c_mean CL) (span load)")
+            a.set_xlabel("eta = 2y/b")
+            a.set_ylabel("normalised loading")
+            a.set_ylim(bottom=0)
+            a.legend(loc="lower center")
             self.save(fig, "spanwise_loading.png", "spanwise loading")
         elif self.has(t, "r_R", "x_c", "cp"):
             stations = _stations(list(t["r_R"]))
