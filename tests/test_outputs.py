@@ -226,6 +226,21 @@ def main():
                   "points/M0.80_a20.00/unsteady/cl_history.png"):
             if p.returncode != 0 or not png_ok(os.path.join(table, f)):
                 fail(f"table_averaged: {f} missing (exit {p.returncode})\n{p.stderr}")
+        # sections.csv of a steady 3-D blade (DESIGN.md §5: r_R,x_c,surface,cp), which
+        # no case kind of this tree writes yet: Cp per station.
+        blade = os.path.join(work, "blade_sections")
+        shutil.rmtree(blade, ignore_errors=True)
+        os.makedirs(blade)
+        with open(os.path.join(blade, "sections.csv"), "w") as f:
+            f.write("r_R,x_c,surface,cp\n")
+            for r in (0.5, 0.68, 0.8, 0.89, 0.96):
+                for k in range(41):
+                    x = (1 - __import__("math").cos(__import__("math").pi * k / 40)) / 2
+                    f.write(f"{r},{x},upper,{-r * (1 - x) ** 0.5 + 0.2 * x}\n")
+                    f.write(f"{r},{x},lower,{0.3 * r * (1 - x) - 0.1}\n")
+        p = subprocess.run([exe, "plot", blade], capture_output=True, text=True)
+        if p.returncode != 0 or not png_ok(os.path.join(blade, "plots", "sections_cp.png")):
+            fail(f"blade_sections: sections_cp.png missing (exit {p.returncode})\n{p.stderr}")
         # The reference overlay on Cp.
         ref = os.path.join(work, "reference_cp.dat")
         with open(ref, "w") as f:
