@@ -257,7 +257,8 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
     const int rc = make_plots(out_dir, std::nullopt, quiet);
     if (rc == kPlotNoMatplotlib && !quiet) std::cout << "plots: not made: " << kNoMatplotlib << "\n";
     if (rc != 0 && rc != kPlotNoMatplotlib)
-      std::cerr << "warning: plots not made: python/rotorflow/plot.py exited with " << rc << "\n";
+      std::cerr << "warning: plots incomplete: python/rotorflow/plot.py exited with " << rc
+                << " (the run's status is not affected)\n";
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // summary.json is written always, last, also on failure (DESIGN.md §5).
