@@ -25,7 +25,8 @@ struct Env {
   CaseKindTable kinds;
   Env() {
     PluginLoader loader({fs::path(ROTORFLOW_PLUGIN_DIR)});
-    for (const char* name : {"librf_flux_roe.so", "librf_turbulence_none.so"})
+    for (const char* name : {"librf_flux_roe.so", "librf_turbulence_none.so", "librf_wake_model_prescribed_wake.so",
+                             "librf_wake_direct.so"})
       loader.load_file(fs::path(ROTORFLOW_PLUGIN_DIR) / name, registry);
     register_rotor_cfd_case_kinds(kinds);
   }
