@@ -319,6 +319,32 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   }
   const RotorTotals tt = totals();
   if (wake_history) wake_history->flush();
+  if (wake && wake->ready()) {
+    // The wake's induced velocity at the strips' quarter chords (Omega R units,
+    // blade frame: lambda positive down, radial outward, in-plane along -x,
+    // the direction the blade moves).
+    const BladeSections sec(bg.grid, solver.wall_loads());
+    const auto& strips = sec.strips();
+    std::vector<double> px, py, pz;
+    for (const StripLoad& st : strips) {
+      px.push_back(st.frame.quarter_chord[0]);
+      py.push_back(st.frame.quarter_chord[1]);
+      pz.push_back(st.frame.quarter_chord[2]);
+    }
+    std::vector<double> u(px.size()), v(px.size()), w(px.size());
+    motion::FieldVelocitySamples fs;
+    fs.n = px.size();
+    fs.x = px.data();
+    fs.y = py.data();
+    fs.z = pz.data();
+    fs.u = u.data();
+    fs.v = v.data();
+    fs.w = w.data();
+    wake->field()(fs);
+    CsvWriter inflow(ctx.out_dir / "inflow.csv", {"r_R", "lambda", "radial", "inplane"});
+    for (std::size_t n = 0; n < strips.size(); ++n)
+      inflow.row({strips[n].r() / bg.radius, -v[n] / tip_mach, w[n] / tip_mach, -u[n] / tip_mach});
+  }
   nlohmann::json& s = ctx.summary;
   const bool wake_converged = !wake || (wake->updates() >= 2 && wake_change < ip.real("tolerance"));
   if (wake) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -108,4 +109,39 @@ TEST(RotorCfdCase, StationsOutsideTheBladeAreRefused) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("output.stations: radius"), std::string::npos) << e.what();
   }
+}
+
+TEST(RotorCfdCase, WakeInflowIsDownwashInsideTheTipVortexAndLowersThrust) {
+  // inflow { model wake }: the prescribed (Landgrebe) wake of the blades' tip
+  // vortices, through the mirror map between the blade frame and the wake's
+  // hub frame (hover_wake.hpp). Inside the contracted tip-vortex cylinder the
+  // induced velocity points down the shaft (lambda > 0), so the thrust falls
+  // against the run without a wake; a wrong mirror or sign gives upwash.
+  Env env;
+  const fs::path dir = scratch("wake");
+  const fs::path file = write_case(dir);
+  nlohmann::json plain, wake;
+  const std::vector<std::string> common = {"rotor.collective_deg=8", "solver.max_iterations=120"};
+  run(env, file, common, dir / "plain", plain);
+  std::vector<std::string> sets = common;
+  for (const char* s : {"inflow.model=wake", "inflow.first_update=60", "inflow.update_every=1000", "wake.ct=0.00459",
+                        "wake.turns=4"})
+    sets.push_back(s);
+  run(env, file, sets, dir / "wake", wake);
+  EXPECT_EQ(wake["wake_updates"].get<int>(), 1);
+  EXPECT_LT(wake["ct"].get<double>(), plain["ct"].get<double>());
+  std::ifstream in(dir / "wake" / "inflow.csv");
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line, "r_R,lambda,radial,inplane");
+  int inboard = 0;
+  while (std::getline(in, line)) {
+    double r = 0, lambda = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf", &r, &lambda), 2);
+    if (r > 0.3 && r < 0.7) {
+      EXPECT_GT(lambda, 0.0) << "r/R " << r;
+      ++inboard;
+    }
+  }
+  EXPECT_GT(inboard, 0);
 }
