@@ -2,7 +2,7 @@
 # blade's rotating frame; sectional airloads, surface pressures and rotor
 # totals from the flow solver's wall faces.
 rotorflow_core_module(NAME rotor_cfd
-  SOURCES src/blade_sections.cpp src/hover_wake.cpp src/rotor_cfd_case.cpp
+  SOURCES src/blade_sections.cpp src/hover_wake.cpp src/rotor_cfd_case.cpp src/forward_flight.cpp
   LINK rf_flow rf_grid rf_wake_rotor
   REGISTER register_rotor_cfd_case_kinds
   TESTS tests/test_blade_sections.cpp tests/test_rotor_cfd_case.cpp)

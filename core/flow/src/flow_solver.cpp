@@ -20,6 +20,11 @@ namespace rotorflow::flow {
 using detail::for_range;
 
 State FlowConditions::freestream() const {
+  if (direction) {
+    const auto& d = *direction;
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    return {1.0, mach * d[0] / n, mach * d[1] / n, mach * d[2] / n, 1.0 / gamma};
+  }
   const double al = alpha_deg * std::numbers::pi / 180.0;
   return {1.0, mach * std::cos(al), mach * std::sin(al), 0.0, 1.0 / gamma};
 }

@@ -19,6 +19,7 @@
 #include "rotorflow/grid/blade_mesh_params.hpp"
 #include "rotorflow/rotor_cfd/blade_sections.hpp"
 #include "rotorflow/rotor_cfd/hover_wake.hpp"
+#include "rotor_cfd_internal.hpp"
 #include "rotorflow/wake_rotor/wake_plugins.hpp"
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/sdk/flux_scheme.hpp"
@@ -37,6 +38,13 @@ ParamSchema rotor_schema() {
   s.add_real("collective_deg", 0.0).range(-30, 40).with_unit("deg")
       .with_doc("collective pitch theta_0, nose-up about the blade's pitch axis (the z axis through the "
                 "quarter chord of the untwisted, unswept section); the planform's twist adds to it");
+  s.add_real("theta1c_deg", 0.0).range(-30, 30).with_unit("deg")
+      .with_doc("lateral cyclic: theta = theta_0 + theta_1c cos psi + theta_1s sin psi (psi = 0 blade aft)");
+  s.add_real("theta1s_deg", 0.0).range(-30, 30).with_unit("deg").with_doc("longitudinal cyclic (see theta1c_deg)");
+  s.add_real("beta0_deg", 0.0).range(-20, 20).with_unit("deg")
+      .with_doc("rigid flapping beta = beta_0 + beta_1c cos psi + beta_1s sin psi about the hub centre, tip up positive");
+  s.add_real("beta1c_deg", 0.0).range(-20, 20).with_unit("deg").with_doc("rigid flapping, cos psi part");
+  s.add_real("beta1s_deg", 0.0).range(-20, 20).with_unit("deg").with_doc("rigid flapping, sin psi part");
   return s;
 }
 
@@ -44,6 +52,10 @@ ParamSchema rotor_flow_schema() {
   ParamSchema s;
   s.add_real("tip_mach").make_required().range(0, 2, false, true).with_unit("-")
       .with_doc("tip Mach number Omega R / a_inf (hover: the free stream is at rest)");
+  s.add_real("mu", 0.0).range(0, 1).with_unit("-")
+      .with_doc("advance ratio V / (Omega R); > 0 needs solver.mode unsteady (forward flight)");
+  s.add_real("alpha_s_deg", 0.0).range(-30, 30).with_unit("deg")
+      .with_doc("shaft tilt, aft positive: the free stream passes down through the disc at V sin(alpha_s)");
   flow::add_gas_and_viscous_keys(s);
   return s;
 }
@@ -76,44 +88,6 @@ ParamSchema rotor_output_schema() {
   return s;
 }
 
-// The blade grid in solver units (the reference chord, the chord at 0.75 R)
-// at the collective pitch: every node rotated nose-up about the z axis.
-struct BladeGrid {
-  grid::Grid grid;
-  double radius = 0.0;  // R, reference chords
-  double chord = 1.0;   // reference chord, reference chords
-  double chord_m = 0.0;
-};
-BladeGrid blade_grid(const Case& c, Progress& progress, bool viscous) {
-  const grid::BladePlanform planform =
-      grid::planform_from_params(c.params("blade"), [&](const std::string& p) { return c.resolve_path(p); });
-  grid::BladeMeshOptions options = grid::blade_mesh_options_from_params(c.params("mesh"));
-  options.wall_bc = viscous ? grid::BcType::ViscousWall : grid::BcType::InviscidWall;
-  BladeGrid b;
-  b.grid = grid::make_blade_mesh(planform, options);
-  // In the rotating frame the root end plane (z = r_root) is not a surface of
-  // revolution: its points at chordwise distance x move along z at omega x,
-  // up to ~0.7 a_inf at the far field of a model rotor. A symmetry or slip
-  // plane would push that much air through the domain; a characteristic far
-  // field (air at rest, relative to the moving face) lets it pass.
-  for (auto& p : b.grid.patches)
-    if (p.family == "root") p.type = grid::BcType::FarField;
-  progress.message(grid::blade_mesh_quality(b.grid).summary());
-  b.chord_m = planform.reference_chord();
-  b.radius = planform.radius / b.chord_m;
-  const double theta = c.params("rotor").real("collective_deg") * kDeg;
-  const double cs = std::cos(theta), sn = std::sin(theta);
-  for (auto& blk : b.grid.blocks)
-    for (std::size_t n = 0; n < blk.node_count(); ++n) {
-      const double x = blk.x[n] / b.chord_m, y = blk.y[n] / b.chord_m;
-      // Nose-up (leading edge at -x towards +y): rotation by -theta about +z.
-      blk.x[n] = cs * x + sn * y;
-      blk.y[n] = -sn * x + cs * y;
-      blk.z[n] /= b.chord_m;
-    }
-  return b;
-}
-
 void write_sections(const std::filesystem::path& file, const BladeSections& sections,
                     const std::vector<flow::SurfacePoint>& surface, const std::vector<double>& stations_r_R,
                     double radius, const std::string& what) {
@@ -130,6 +104,49 @@ void write_sections(const std::filesystem::path& file, const BladeSections& sect
 }
 
 }  // namespace
+
+// The blade grid in solver units (the reference chord, the chord at 0.75 R)
+// at the collective pitch: every node rotated nose-up about the z axis.
+BladeGrid blade_grid(const Case& c, Progress& progress, bool viscous, bool pitched) {
+  const grid::BladePlanform planform =
+      grid::planform_from_params(c.params("blade"), [&](const std::string& p) { return c.resolve_path(p); });
+  grid::BladeMeshOptions options = grid::blade_mesh_options_from_params(c.params("mesh"));
+  options.wall_bc = viscous ? grid::BcType::ViscousWall : grid::BcType::InviscidWall;
+  BladeGrid b;
+  b.grid = grid::make_blade_mesh(planform, options);
+  // In the rotating frame the root end plane (z = r_root) is not a surface of
+  // revolution: its points at chordwise distance x move along z at omega x,
+  // up to ~0.7 a_inf at the far field of a model rotor. A symmetry or slip
+  // plane would push that much air through the domain; a characteristic far
+  // field (air at rest, relative to the moving face) lets it pass.
+  for (auto& p : b.grid.patches)
+    if (p.family == "root") p.type = grid::BcType::FarField;
+  progress.message(grid::blade_mesh_quality(b.grid).summary());
+  b.chord_m = planform.reference_chord();
+  b.radius = planform.radius / b.chord_m;
+  const double theta = pitched ? c.params("rotor").real("collective_deg") * kDeg : 0.0;
+  const double cs = std::cos(theta), sn = std::sin(theta);
+  for (auto& blk : b.grid.blocks)
+    for (std::size_t n = 0; n < blk.node_count(); ++n) {
+      const double x = blk.x[n] / b.chord_m, y = blk.y[n] / b.chord_m;
+      // Nose-up (leading edge at -x towards +y): rotation by -theta about +z.
+      blk.x[n] = cs * x + sn * y;
+      blk.y[n] = -sn * x + cs * y;
+      blk.z[n] /= b.chord_m;
+    }
+  return b;
+}
+
+flow::FlowModels rotor_flow_models(const Case& c, const Registry& registry, bool viscous) {
+  const std::string turb_plugin = c.has("turbulence") ? c.block("turbulence").plugin : std::string("none");
+  if (!viscous && turb_plugin != "none")
+    throw ConfigError(fmt::format("{}: turbulence (plugin {}) needs a viscous run: give flow.reynolds", c.file,
+                                  turb_plugin));
+  flow::FlowModels models;
+  models.flux = c.create<FluxScheme>(registry, "flux");
+  if (viscous) models.turbulence = c.create<TurbulenceModel>(registry, "turbulence");
+  return models;
+}
 
 CaseKind rotor_cfd_case_kind() {
   CaseKind k;
@@ -170,6 +187,10 @@ CaseKind rotor_cfd_case_kind() {
   solver.name = "solver";
   solver.doc = "implicit solver (LU-SGS, Eqs. 2.16-2.17); hover: mode steady";
   solver.schema = flow::solver_schema();
+  solver.schema.add_real("revolutions", 1.0).range(0, 100, false, true).with_unit("rev")
+      .with_doc("unsteady (forward flight): revolutions to run (may be a fraction)");
+  solver.schema.add_real("dpsi_deg", 0.25).range(0, 30, false, true).with_unit("deg")
+      .with_doc("unsteady: azimuth step per physical time step (dt = dpsi / Omega)");
   k.blocks.push_back(solver);
   BlockSpec output;
   output.name = "output";
@@ -189,10 +210,17 @@ CaseKind rotor_cfd_case_kind() {
     for (double s : c.params("output").reals("stations"))
       if (!(s > 0.0 && s < 1.0))
         throw ConfigError(fmt::format("{}: output.stations: {} is not inside the blade (0 < r/R < 1)", c.file, s));
-    if (c.params("solver").text("mode") != "steady")
-      throw ConfigError(fmt::format("{}: solver.mode: expected steady (hover in the rotating frame); forward "
-                                    "flight (time-accurate, solver.revolutions) is not built yet",
-                                    c.file));
+    const bool steady = c.params("solver").text("mode") == "steady";
+    const Params& rp = c.params("rotor");
+    const bool cyclic = rp.real("theta1c_deg") != 0.0 || rp.real("theta1s_deg") != 0.0 || rp.real("beta0_deg") != 0.0 ||
+                        rp.real("beta1c_deg") != 0.0 || rp.real("beta1s_deg") != 0.0;
+    if (steady && c.params("flow").real("mu") > 0.0)
+      throw ConfigError(fmt::format("{}: flow.mu {} needs solver.mode unsteady (steady is hover in the rotating "
+                                    "frame)", c.file, c.params("flow").real("mu")));
+    if (steady && cyclic)
+      throw ConfigError(fmt::format("{}: rotor cyclic pitch or flapping needs solver.mode unsteady", c.file));
+    if (!steady && c.params("inflow").text("model") == "wake")
+      throw ConfigError(fmt::format("{}: inflow.model wake: only for hover (solver.mode steady) so far", c.file));
   };
   k.run = run_rotor_cfd;
   k.restartable = true;
@@ -204,13 +232,10 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   const Params& fp = c.params("flow");
   const bool viscous = fp.has("reynolds");
   const std::string turb_plugin = c.has("turbulence") ? c.block("turbulence").plugin : std::string("none");
-  if (!viscous && turb_plugin != "none")
-    throw ConfigError(fmt::format("{}: turbulence (plugin {}) needs a viscous run: give flow.reynolds", c.file,
-                                  turb_plugin));
-  flow::FlowModels models;
-  models.flux = c.create<FluxScheme>(ctx.registry, "flux");
-  if (viscous) models.turbulence = c.create<TurbulenceModel>(ctx.registry, "turbulence");
-  const BladeGrid bg = blade_grid(c, ctx.progress, viscous);
+  flow::FlowModels models = rotor_flow_models(c, ctx.registry, viscous);
+  const Params& sp = c.params("solver");
+  if (sp.text("mode") == "unsteady") return run_forward_flight(ctx, blade_grid(c, ctx.progress, viscous, false));
+  const BladeGrid bg = blade_grid(c, ctx.progress, viscous, true);
   const Params& rp = c.params("rotor");
   const int blades = static_cast<int>(rp.integer("blades"));
   const double tip_mach = fp.real("tip_mach");
@@ -223,7 +248,6 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   fc.y_ref = 0.0;
   flow::gas_and_viscous_from(fp, fc);
   const int threads = ctx.threads > 0 ? ctx.threads : tbb::this_task_arena::max_concurrency();
-  const Params& sp = c.params("solver");
   flow::FlowSession session(bg.grid, fc, std::move(models), flow::session_options_from(sp, threads));
   // Rotation about -y (the blade moves towards its leading edge, -x; thrust +y).
   motion::RotatingFrame frame;

@@ -6,6 +6,7 @@
 // class so boundary conditions, the halo exchange, loads and checkpoints can be
 // written against the data alone.
 #include <array>
+#include <optional>
 #include <cstddef>
 #include <vector>
 
@@ -18,6 +19,9 @@ namespace rotorflow::flow {
 struct FlowConditions {
   double mach = 0.5;
   double alpha_deg = 0.0;  // angle of attack in the x-y plane
+  // Unit direction of the free stream in 3-D (a rotor in forward flight);
+  // unset: (cos alpha, sin alpha, 0). Forces' cl/cd keep alpha's axes.
+  std::optional<std::array<double, 3>> direction;
   double gamma = 1.4;
   // Far-field point-vortex correction for 2-D lifting airfoils (compressible
   // form of Thomas & Salas, AIAA J. 24(7), 1986): the far-field state gets the
