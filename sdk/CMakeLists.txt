@@ -3,6 +3,7 @@
 add_library(rotorflow_sdk SHARED
   src/params.cpp
   src/registry.cpp
+  src/input_file.cpp
   src/strings.cpp
   src/vortex_core.cpp)
 add_library(Rotorflow::sdk ALIAS rotorflow_sdk)

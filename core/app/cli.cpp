@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "rotorflow/core/plugin_loader.hpp"
 #include "rotorflow/core/progress.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 #include "rotorflow/sdk/strings.hpp"
 #include "rotorflow/sdk/version.hpp"
 
@@ -39,6 +41,7 @@ const char* kUsage =
     "usage:\n"
     "  rotorflow run CASE [--set key.path=value]... [--out DIR] [--threads N]\n"
     "                     [--restart CHECKPOINT] [--quiet] [--plugin-path DIR]...\n"
+    "                     [--max-memory SIZE]   e.g. 4G, 512M (default: the machine's memory)\n"
     "  rotorflow check CASE [--set key.path=value]...   validate only\n"
     "  rotorflow plugins [--json]                       every plugin found\n"
     "  rotorflow describe KIND/NAME                     parameter schema of a plugin\n"
@@ -52,6 +55,39 @@ void print_error(const std::string& message) {
     std::cerr << "error: " << message.substr(start, end - start) << "\n";
     start = end + 1;
   }
+}
+
+// "4G", "512M", "1.5T", "100000" (bytes); binary units.
+double parse_memory_size(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  std::string unit = text.substr(used);
+  if (!unit.empty() && (unit.back() == 'B' || unit.back() == 'b')) unit.pop_back();
+  if (!unit.empty() && (unit.back() == 'i')) unit.pop_back();
+  double scale = 0;
+  if (unit.empty()) scale = 1;
+  else if (unit == "K" || unit == "k") scale = 1024.0;
+  else if (unit == "M" || unit == "m") scale = 1024.0 * 1024;
+  else if (unit == "G" || unit == "g") scale = 1024.0 * 1024 * 1024;
+  else if (unit == "T" || unit == "t") scale = 1024.0 * 1024 * 1024 * 1024;
+  if (used == 0 || scale == 0 || !std::isfinite(v) || v <= 0)
+    throw ConfigError("--max-memory: expected a size such as 4G, 512M or a number of bytes, got '" + text + "'");
+  return v * scale;
+}
+
+// Result keys whose value is NaN or infinite (nlohmann writes them as null):
+// a run that ends with them has failed, whatever its iterations say.
+void non_finite_results(const nlohmann::json& j, const std::string& path, std::vector<std::string>& out) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) out.push_back(path);
+  else if (j.is_object())
+    for (const auto& [k, v] : j.items()) non_finite_results(v, path.empty() ? k : path + "." + k, out);
+  else if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) non_finite_results(j[i], path + "[" + std::to_string(i) + "]", out);
 }
 
 struct Environment {
@@ -127,20 +163,27 @@ nlohmann::json plugins_used(const Case& c, const CaseKind& kind) {
 
 int cmd_run(Environment& env, const std::string& case_file, const std::vector<std::string>& sets,
             const std::optional<std::string>& out, int threads, const std::optional<std::string>& restart,
-            bool quiet, bool check_only) {
+            bool quiet, bool check_only, double max_memory) {
   const Case c = load_case(case_file, sets, env.kinds, env.registry);
   const CaseKind& kind = env.kinds.get(c.kind);
+  check_memory(c, kind, max_memory);
   if (check_only) {
     std::cout << case_file << ": ok (case " << c.name << ", kind " << c.kind << ")\n";
     return kExitOk;
   }
   const fs::path out_dir = out ? fs::path(*out) : fs::path("out") / c.name;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw IoError("cannot create output folder " + out_dir.string() + ": " + ec.message());
   if (restart && !kind.restartable)
     throw ConfigError("--restart: case kind '" + kind.name + "' writes no checkpoints to restart from");
   if (restart && !fs::exists(*restart)) throw IoError("--restart: no such checkpoint " + *restart);
+  if (restart) {
+    try {
+      require_regular_file(*restart, "checkpoint");
+    } catch (const IoError& e) {
+      throw IoError(std::string("--restart: ") + e.what());
+    }
+  }
+  // Locked for the whole run; stale results of an earlier run removed.
+  const OutputFolder folder(out_dir);
 
   std::optional<tbb::global_control> limit;
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
@@ -150,7 +193,19 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
   RunContext ctx{c, env.registry, out_dir, threads,
                  restart ? std::optional<fs::path>(*restart) : std::nullopt, progress, summary};
   const auto t0 = std::chrono::steady_clock::now();
-  const RunOutcome outcome = run_guarded([&] { return kind.run(ctx); });
+  RunOutcome outcome = run_guarded([&] { return kind.run(ctx); });
+  // Every message names the case file first (FILE: block.key: ...), also the
+  // run-time ones of modules that do not know it (mesh, grid, airfoil, motion).
+  if (!outcome.message.empty() && outcome.message.rfind(case_file, 0) != 0)
+    outcome.message = case_file + ": " + outcome.message;
+  if (outcome.message.empty()) {
+    std::vector<std::string> bad;
+    non_finite_results(summary, "", bad);
+    if (!bad.empty()) {
+      outcome.status = RunStatus::Diverged;
+      outcome.message = case_file + ": the run ended with non-finite results (NaN or infinity): " + join(bad, ", ");
+    }
+  }
   const RunStatus status = outcome.status;
   const int exit_code = outcome.exit_code();
   const std::string& failure = outcome.message;
@@ -169,12 +224,14 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
   s["plugins"] = plugins_used(c, kind);
   s["wall_seconds"] = wall;
   if (!failure.empty()) s["error"] = failure;
-  write_file_atomic(out_dir / "summary.json", s.dump(2) + "\n");
+  // Replace rather than throw on bytes that are not UTF-8 (a Latin-1 case name,
+  // a file name in a message): the summary and the real error must survive.
+  write_file_atomic(out_dir / "summary.json", s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   if (!failure.empty()) print_error(failure);
   if (!quiet) {
     // The key results first, as an engineer reads them: every scalar result key.
     for (const auto& [key, value] : summary.items())
-      if (value.is_number()) std::cout << fmt::format("  {:<22} {:.6g}\n", key, value.get<double>());
+      if (value.is_number() && std::isfinite(value.get<double>())) std::cout << fmt::format("  {:<22} {:.6g}\n", key, value.get<double>());
   }
   if (!quiet) std::cout << "status " << to_string(status) << ", " << fmt::format("{:.2f}", wall)
                         << " s, results in " << (out_dir / "summary.json").string() << "\n";
@@ -200,11 +257,12 @@ int cli_main(int argc, char** argv) {
   }
   po::options_description opts("options");
   std::vector<std::string> sets, plugin_dirs;
-  std::string out, restart;
+  std::string out, restart, max_memory;
   int threads = 0;
   opts.add_options()("set", po::value(&sets)->composing(), "override key.path=value")(
       "out", po::value(&out), "output folder")("threads", po::value(&threads), "worker threads")(
-      "restart", po::value(&restart), "checkpoint to restart from")("quiet", "no progress output")(
+      "restart", po::value(&restart), "checkpoint to restart from")(
+      "max-memory", po::value(&max_memory), "refuse cases needing more memory (e.g. 4G)")("quiet", "no progress output")(
       "json", "JSON output (plugins)")("plugin-path", po::value(&plugin_dirs)->composing(),
                                        "extra plugin folder")(
       "positional", po::value<std::vector<std::string>>(), "");
@@ -233,7 +291,8 @@ int cli_main(int argc, char** argv) {
       if (positional.size() != 1) throw ConfigError(command + ": expected one CASE file argument");
       return cmd_run(env, positional[0], sets, vm.count("out") ? std::optional<std::string>(out) : std::nullopt,
                      threads, vm.count("restart") ? std::optional<std::string>(restart) : std::nullopt,
-                     vm.count("quiet") > 0, command == "check");
+                     vm.count("quiet") > 0, command == "check",
+                     vm.count("max-memory") ? parse_memory_size(max_memory) : default_memory_limit());
     }
     std::cerr << "error: unknown command '" << command << "'."
               << did_you_mean(command, {"run", "check", "plugins", "describe"}) << "\n"
@@ -243,6 +302,10 @@ int cli_main(int argc, char** argv) {
     print_error(e.what());
     return kExitRunFailed;
   } catch (const Error& e) {
+    print_error(e.what());
+    return kExitBadInput;
+  } catch (const fs::filesystem_error& e) {
+    // A path given by the user that cannot be walked (a symlink loop, no permission).
     print_error(e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -28,6 +28,11 @@ const char* to_string(ParamType t) {
 
 namespace {
 
+// The range an integer parameter is held in unless its spec declares wider
+// bounds (models keep counts in `int`); checked by ParamSpec::check.
+constexpr double kIntParamMin = -2147483648.0;
+constexpr double kIntParamMax = 2147483647.0;
+
 std::string format_real(double x) {
   std::ostringstream os;
   os.precision(12);
@@ -52,14 +57,20 @@ bool parse_real(const std::string& text, double& out) {
   return ec == std::errc{} && ptr == last && std::isfinite(out);
 }
 
-bool parse_int(const std::string& text, long long& out) {
+enum class IntParse { Ok, NotInteger, Overflow };
+
+// Integers are parsed as 64 bits; a literal beyond that is reported as such
+// rather than as "not an integer".
+IntParse parse_int(const std::string& text, long long& out) {
   const std::string s = trim(text);
-  if (s.empty()) return false;
+  if (s.empty()) return IntParse::NotInteger;
   const char* first = s.data();
   const char* last = s.data() + s.size();
   if (*first == '+') ++first;
   auto [ptr, ec] = std::from_chars(first, last, out);
-  return ec == std::errc{} && ptr == last;
+  if (ptr != last) return IntParse::NotInteger;
+  if (ec == std::errc::result_out_of_range) return IntParse::Overflow;
+  return ec == std::errc{} ? IntParse::Ok : IntParse::NotInteger;
 }
 
 bool parse_bool(const std::string& text, bool& out) {
@@ -174,8 +185,19 @@ std::string ParamSpec::check(const ParamValue& v) const {
     return true;
   };
   if (const auto* d = std::get_if<double>(&v)) return in_range(*d) ? "" : constraint_text();
-  if (const auto* i = std::get_if<long long>(&v))
-    return in_range(static_cast<double>(*i)) ? "" : constraint_text();
+  if (const auto* i = std::get_if<long long>(&v)) {
+    if (!in_range(static_cast<double>(*i))) return constraint_text();
+    // Models hold counts in `int`: an integer is limited to the 32-bit range
+    // unless its spec declares wider bounds, so nothing truncates it later
+    // (2147483648 iterations would otherwise run 0).
+    const double lo = min && *min < kIntParamMin ? *min : kIntParamMin;
+    const double hi = max && *max > kIntParamMax ? *max : kIntParamMax;
+    const double x = static_cast<double>(*i);
+    if (x < lo || x > hi)
+      return format_real(lo) + " <= " + name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1) +
+             " <= " + format_real(hi) + " (the range of a 32-bit integer parameter)";
+    return {};
+  }
   if (const auto* l = std::get_if<std::vector<double>>(&v)) {
     for (double x : *l)
       if (!in_range(x)) return "each entry: " + constraint_text();
@@ -191,7 +213,13 @@ void Diagnostics::add(const std::string& where, const std::string& message) {
 
 void Diagnostics::throw_if_any() const {
   if (problems.empty()) return;
-  throw ConfigError(join(problems, "\n"));
+  // 200 000 unknown keys must not print 58 MB: the first problems, then a count.
+  constexpr std::size_t kShown = 20;
+  if (problems.size() <= kShown) throw ConfigError(join(problems, "\n"));
+  std::vector<std::string> shown(problems.begin(), problems.begin() + kShown);
+  shown.push_back("... and " + std::to_string(problems.size() - kShown) + " more problems (" +
+                  std::to_string(problems.size()) + " in total; the first " + std::to_string(kShown) + " are shown)");
+  throw ConfigError(join(shown, "\n"));
 }
 
 // ---- Params -----------------------------------------------------------------
@@ -312,8 +340,15 @@ Params ParamSchema::apply(const pt::ptree& node, const std::string& file, const 
   std::vector<std::pair<std::string, const pt::ptree*>> leaves;
   flatten(node, "", leaves);
   std::vector<std::string> seen;
+  std::vector<std::string> seen_allowed;
   for (const auto& [key, child] : leaves) {
-    if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) continue;
+    if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) {
+      // Keys a caller handles (`plugin`) are read first-wins: twice is an error too.
+      if (std::find(seen_allowed.begin(), seen_allowed.end(), key) != seen_allowed.end())
+        diag.add(where(key), "parameter '" + key + "' is given more than once");
+      seen_allowed.push_back(key);
+      continue;
+    }
     const ParamSpec* spec = find(key);
     if (!spec) {
       diag.add(where(key), "unknown parameter '" + key + "'." + did_you_mean(key, names()) +
@@ -339,8 +374,14 @@ Params ParamSchema::apply(const pt::ptree& node, const std::string& file, const 
         break;
       }
       case ParamType::Int: {
-        long long i;
-        ok = parse_int(text, i);
+        long long i = 0;
+        const IntParse r = parse_int(text, i);
+        if (r == IntParse::Overflow) {
+          diag.add(where(key), "'" + text + "' is beyond the 64-bit integer range" +
+                                   (spec->constraint_text().empty() ? "" : "; expected " + spec->constraint_text()));
+          continue;
+        }
+        ok = r == IntParse::Ok;
         value = i;
         break;
       }

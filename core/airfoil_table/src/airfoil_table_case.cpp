@@ -14,6 +14,7 @@
 #include "rotorflow/airfoil_table/table_outputs.hpp"
 #include "rotorflow/airfoil_table/table_spec.hpp"
 #include "rotorflow/flow/airfoil_case.hpp"
+#include "rotorflow/grid/airfoil_grid.hpp"
 #include "rotorflow/liftingline/c81_table.hpp"
 #include "rotorflow/sdk/errors.hpp"
 
@@ -64,6 +65,16 @@ CaseKind airfoil_table_case_kind() {
   k.run = run_airfoil_table;
   // The list checks (sorted, distinct, C81 limits) also run for `rotorflow check`.
   k.validate = [](const Case& c) { (void)table_spec_from(c); };
+  // Points run in parallel, each with a grid of its own.
+  k.estimate_memory = [](const Case& c) {
+    MemoryItem m = grid::mesh_memory_estimate(c, flow::kFlowBytesPerNode);
+    const long long threads = c.params("table").has("point_threads") ? c.params("table").integer("point_threads") : 1;
+    if (threads > 1) {
+      m.bytes *= static_cast<double>(threads);
+      m.keys += " x table.point_threads " + std::to_string(threads);
+    }
+    return std::vector<MemoryItem>{m};
+  };
   return k;
 }
 

@@ -99,6 +99,7 @@ CaseKind airfoil_case_kind() {
   k.blocks.push_back(vortex);
   k.run = run_airfoil;
   k.restartable = true;
+  k.estimate_memory = [](const Case& c) { return std::vector<MemoryItem>{grid::mesh_memory_estimate(c, kFlowBytesPerNode)}; };
   return k;
 }
 
@@ -159,6 +160,11 @@ RunStatus run_airfoil(RunContext& ctx) {
   if (ctx.restart) {
     session.restart(*ctx.restart);
     ctx.progress.message(fmt::format("restarted from {} at iteration {}", ctx.restart->string(), session.iteration()));
+    // Nothing left to run would report the zero forces of no iteration.
+    if (session.iteration() >= st.max_iterations)
+      throw ConfigError(fmt::format("{}: solver.max_iterations: --restart {} is at iteration {}, at or past "
+                                    "solver.max_iterations = {}; raise it to continue",
+                                    c.file, ctx.restart->string(), session.iteration(), st.max_iterations));
   }
   ctx.progress.message(fmt::format("{}: {} cells ({}), M = {}, alpha = {} deg, flux {}{}", c.name,
                                    solver.cell_count(), solver.two_dimensional() ? "2-D" : "3-D", fc.mach,
@@ -166,7 +172,8 @@ RunStatus run_airfoil(RunContext& ctx) {
                                    viscous_run ? fmt::format(", Re = {:g}, T = {} K, turbulence {}", fc.viscous.reynolds,
                                                              fc.viscous.temperature_k, turb_plugin.empty() ? kEulerTurbulence : turb_plugin)
                                                : std::string(", Euler")));
-  SteadyHistory history(ctx.out_dir / "history.csv");
+  SteadyHistory history(ctx.out_dir / "history.csv",
+                        ctx.restart ? std::optional<int>(session.iteration()) : std::nullopt);
   const auto t0 = std::chrono::steady_clock::now();
   const int first_iteration = session.iteration();
   const SteadyResult r = session.run_steady([&](const IterationRecord& rec) {

@@ -129,6 +129,11 @@ RunStatus run_airfoil_unsteady(RunContext& ctx, grid::Grid g, const FlowConditio
     session.restart(*ctx.restart);
     ctx.progress.message(fmt::format("restarted from {} at step {} (t = {})", ctx.restart->string(), session.step(),
                                      session.time()));
+    // Nothing left to run would report the zero forces of no step.
+    if (session.step() >= us.steps)
+      throw ConfigError(fmt::format("{}: solver.steps: --restart {} is at step {}, at or past solver.steps = {}; "
+                                    "raise solver.steps to continue",
+                                    c.file, ctx.restart->string(), session.step(), us.steps));
   }
   if (resolved_vortex && !ctx.restart) {
     // Superposed on the initial flow (exact in a uniform stream; the steady
@@ -149,14 +154,24 @@ RunStatus run_airfoil_unsteady(RunContext& ctx, grid::Grid g, const FlowConditio
                                        ? fmt::format(", Re = {:g}, turbulence {}", fc.viscous.reynolds,
                                                      c.has("turbulence") ? c.block("turbulence").plugin : std::string("(default)"))
                                        : std::string(", Euler")));
-  CsvWriter loads(ctx.out_dir / "loads.csv", {"s", "time", "cl", "cd", "cm", "cn", "alpha_deg"},
-                  "s = semichords travelled (from the step / the gust front at the leading edge / t = 0); time "
+  // A restart into its own folder continues loads.csv and history.csv from
+  // the checkpoint's step instead of truncating them.
+  const std::vector<std::string> load_cols{"s", "time", "cl", "cd", "cm", "cn", "alpha_deg"};
+  const std::vector<std::string> hist_cols{"step", "time", "subiterations", "residual_first", "residual_last",
+                                           "gcl_defect", "wall_seconds"};
+  const double s_restart = s_of_t(session.time());
+  const std::string loads_comment =
+      "s = semichords travelled (from the step / the gust front at the leading edge / t = 0); time "
                   "in c/a_inf; raw coefficients (not divided by the step); cl, cd normal/along the free stream "
                   "of flow.alpha_deg; cn normal to the (pitched) chord; cm about (x_ref, y_ref), nose-up; "
-                  "alpha_deg = geometric angle (flow.alpha_deg + pitch)");
-  CsvWriter history(ctx.out_dir / "history.csv",
-                    {"step", "time", "subiterations", "residual_first", "residual_last", "gcl_defect", "wall_seconds"},
-                    "dual time stepping: L2 density residual R*/V at the first and after the last subiteration");
+                  "alpha_deg = geometric angle (flow.alpha_deg + pitch)";
+  const std::string hist_comment =
+      "dual time stepping: L2 density residual R*/V at the first and after the last subiteration";
+  CsvWriter loads = ctx.restart ? CsvWriter::resume(ctx.out_dir / "loads.csv", load_cols,
+                                                    s_restart + 1e-9 * (1.0 + std::abs(s_restart)), loads_comment)
+                                : CsvWriter(ctx.out_dir / "loads.csv", load_cols, loads_comment);
+  CsvWriter history = ctx.restart ? CsvWriter::resume(ctx.out_dir / "history.csv", hist_cols, session.step(), hist_comment)
+                                  : CsvWriter(ctx.out_dir / "history.csv", hist_cols, hist_comment);
   const auto w0 = std::chrono::steady_clock::now();
   StepRecord rec;
   int max_sub = 0;
@@ -176,6 +191,9 @@ RunStatus run_airfoil_unsteady(RunContext& ctx, grid::Grid g, const FlowConditio
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     history.row({static_cast<double>(rec.step), rec.time, static_cast<double>(rec.subiterations), rec.residual_first,
                  rec.residual_last, rec.gcl_defect, wall});
+    // Flushed every step: the files never lag the checkpoint.
+    loads.flush();
+    history.flush();
     max_sub = std::max(max_sub, rec.subiterations);
     sum_sub += rec.subiterations;
     const int done = rec.step - first_step;

@@ -12,6 +12,7 @@
 #include "rotorflow/core/output.hpp"
 #include "rotorflow/flow/flow_solver.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::flow {
 
@@ -45,6 +46,8 @@ void FlowSolver::save_checkpoint(const std::filesystem::path& path, const std::v
 }
 
 std::vector<double> FlowSolver::load_checkpoint(const std::filesystem::path& path, std::vector<double>* aux) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(path, "checkpoint");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("{}: cannot open checkpoint", path.string()));
   std::stringstream ss;

@@ -32,18 +32,25 @@ std::vector<double> node_average(const grid::Block& g, const BlockData& b, int v
 
 }  // namespace
 
-SteadyHistory::SteadyHistory(const std::filesystem::path& file)
-    : csv_(file,
-           {"iteration", "time", "residual", "res_rho", "res_rhou", "res_rhov", "res_rhow", "res_e", "max_res_rho",
-            "max_block", "max_i", "max_j", "max_k", "cfl", "cl", "cd", "cm"},
-           "time = wall seconds; residuals are RMS/max of R/V (non-dimensional, rho_inf = a_inf = 1, "
-           "chord 1); residual = RMS density residual") {}
+namespace {
+const std::vector<std::string> kHistoryColumns{"iteration", "time",     "residual", "res_rho", "res_rhou", "res_rhov",
+                                               "res_rhow",  "res_e",    "max_res_rho", "max_block", "max_i",
+                                               "max_j",     "max_k",    "cfl",      "cl",      "cd",       "cm"};
+const char* kHistoryComment =
+    "time = wall seconds; residuals are RMS/max of R/V (non-dimensional, rho_inf = a_inf = 1, "
+    "chord 1); residual = RMS density residual";
+}  // namespace
+
+SteadyHistory::SteadyHistory(const std::filesystem::path& file, std::optional<int> resume_after)
+    : csv_(resume_after ? CsvWriter::resume(file, kHistoryColumns, *resume_after, kHistoryComment)
+                        : CsvWriter(file, kHistoryColumns, kHistoryComment)) {}
 
 void SteadyHistory::row(const IterationRecord& rec, double t) {
   const auto& n = rec.norms;
   csv_.row({static_cast<double>(rec.iteration), t, n.l2[0], n.l2[0], n.l2[1], n.l2[2], n.l2[3], n.l2[4], n.max[0],
             static_cast<double>(n.max_block), static_cast<double>(n.max_i), static_cast<double>(n.max_j),
             static_cast<double>(n.max_k), rec.cfl, rec.forces.cl, rec.forces.cd, rec.forces.cm});
+  csv_.flush();
 }
 
 void write_fields(const std::filesystem::path& out, const grid::Grid& g, const FlowSolver& s,

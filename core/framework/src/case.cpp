@@ -10,6 +10,7 @@
 
 #include "rotorflow/core/case_kind.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 #include "rotorflow/sdk/strings.hpp"
 
 namespace rotorflow {
@@ -46,21 +47,120 @@ ParamSchema case_block_schema(const std::string& default_name) {
   return s;
 }
 
+// Deepest block nesting accepted in a case file. Case files nest three or four
+// levels; Boost's JSON parser and every walk of a ptree recurse per level, so
+// ~100 000 levels would overflow the stack (issue 18, class 1).
+constexpr int kMaxNesting = 64;
+constexpr int kMaxIncludeDepth = 16;
+
+std::string strip_bom(std::string text) {
+  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
+      static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF)
+    text.erase(0, 3);
+  return text;
+}
+
+int line_of(const std::string& text, std::size_t pos) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+}
+
+void refuse_nul(const std::string& file, const std::string& text) {
+  // Boost's parsers read lines as C strings: a NUL would silently cut a line.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw ConfigError(file + ":" + std::to_string(line_of(text, nul)) +
+                      ": NUL byte in the case file (a binary file, or a corrupted one?)");
+}
+
+bool inside(const fs::path& p, const fs::path& root) {
+  auto r = root.begin(), q = p.begin();
+  for (; r != root.end(); ++r, ++q)
+    if (q == p.end() || *q != *r) return false;
+  return true;
+}
+
+// INFO text with `#include "FILE"` lines replaced by the file's text. Includes
+// are resolved against the including file's folder and restricted to the case
+// file's folder tree (`root`); a file outside it is refused without being read,
+// so nothing of it is echoed (issue 18, class 10).
+std::string read_info_text(const fs::path& file, const fs::path& root, const std::string& case_file, int depth) {
+  std::string text = strip_bom(read_input_file(file, depth == 0 ? "the case file" : "included file"));
+  refuse_nul(file.string(), text);
+  std::string out;
+  std::istringstream is(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(is, line)) {
+    ++line_no;
+    const auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line.compare(b, 8, "#include") != 0) {
+      out += line;
+      out += '\n';
+      continue;
+    }
+    const std::string where = file.string() + ":" + std::to_string(line_no);
+    std::string target = line.substr(b + 8);
+    const auto q0 = target.find('"'), q1 = target.rfind('"');
+    if (q0 == std::string::npos || q1 == q0) throw ConfigError(where + ": expected #include \"FILE\"");
+    target = target.substr(q0 + 1, q1 - q0 - 1);
+    if (depth + 1 > kMaxIncludeDepth)
+      throw ConfigError(where + ": includes nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                        " levels (a recursive include?)");
+    fs::path inc = fs::path(target).is_absolute() ? fs::path(target) : file.parent_path() / target;
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(inc, ec);
+    if (ec || !inside(canon, root))
+      throw ConfigError(where + ": #include \"" + target + "\" is outside the case file's folder " + root.string() +
+                        "; includes are restricted to that folder and its subfolders");
+    out += read_info_text(canon, root, case_file, depth + 1);
+  }
+  return out;
+}
+
+// Nesting depth of INFO (braces) or JSON (braces and brackets), outside quoted strings.
+void refuse_deep_nesting(const std::string& file, const std::string& text, bool json) {
+  int depth = 0;
+  bool in_quote = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_quote) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_quote = false;
+      else if (c == '\n' && !json) in_quote = false;
+      continue;
+    }
+    if (c == '"') in_quote = true;
+    else if (c == '{' || (json && c == '[')) {
+      if (++depth > kMaxNesting)
+        throw ConfigError(file + ":" + std::to_string(line_of(text, i)) + ": blocks nested deeper than " +
+                          std::to_string(kMaxNesting) + " levels");
+    } else if (c == '}' || (json && c == ']')) {
+      --depth;
+    }
+  }
+}
+
 pt::ptree read_tree(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open the case file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  pt::ptree tree;
   const bool json = fs::path(file).extension() == ".json";
+  std::string text;
   try {
     if (json) {
-      std::istringstream is(buf.str());
-      pt::read_json(is, tree);
+      text = strip_bom(read_input_file(file, "the case file"));
+      refuse_nul(file, text);
     } else {
-      std::istringstream is(normalize_info(buf.str()));
-      pt::read_info(is, tree);
+      std::error_code ec;
+      fs::path root = fs::weakly_canonical(fs::absolute(file).parent_path(), ec);
+      if (ec) root = fs::absolute(file).parent_path();
+      text = normalize_info(read_info_text(file, root, file, 0));
     }
+  } catch (const IoError& e) {
+    throw ConfigError(e.what());
+  }
+  refuse_deep_nesting(file, text, json);
+  pt::ptree tree;
+  try {
+    std::istringstream is(text);
+    if (json) pt::read_json(is, tree);
+    else pt::read_info(is, tree);
   } catch (const pt::file_parser_error& e) {
     // Line numbers of the normalised INFO text can differ from the file's when
     // one-line blocks were split; say so rather than mislead.
@@ -84,7 +184,44 @@ void apply_overrides(pt::ptree& tree, const std::vector<std::string>& overrides,
       diag.add(file + ": --set " + o, "expected block.key=value (a key inside a block)");
       continue;
     }
+    // Every part of the path names a key: "flow.", ".mach", "flow..mach" do not.
+    if (key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos) {
+      diag.add(file + ": --set " + o, "expected block.key=value, got an empty key in '" + key + "'");
+      continue;
+    }
+    if (std::count(key.begin(), key.end(), '.') >= kMaxNesting) {
+      diag.add(file + ": --set " + o, "key path nested deeper than " + std::to_string(kMaxNesting) + " levels");
+      continue;
+    }
+    if (value.find('\0') != std::string::npos) {
+      diag.add(file + ": --set " + o, "NUL byte in the value");
+      continue;
+    }
     tree.put(pt::ptree::path_type(key, '.'), value);
+  }
+}
+
+// Parameters declared with unit "file" or "folder" name inputs beside the case
+// file: `check` finds a missing or unreadable one (a FIFO, a directory given
+// as a grid) instead of the run, after it has started (issue 18, class 4).
+void check_input_files(const Case& c, const ParamSchema& schema, const Params& params, const std::string& block,
+                       const std::string& label, Diagnostics& diag) {
+  for (const auto& spec : schema.specs()) {
+    if ((spec.unit != "file" && spec.unit != "folder") || !params.has(spec.name)) continue;
+    const auto* value = std::get_if<std::string>(&params.values().at(spec.name));
+    if (!value || value->empty()) continue;
+    const std::string where = c.file + ": " + block + "." + spec.name + (label.empty() ? "" : " (" + label + ")");
+    const fs::path p = c.resolve_path(*value);
+    if (spec.unit == "folder") {
+      std::error_code ec;
+      if (!fs::is_directory(p, ec)) diag.add(where, "'" + *value + "' is not a folder (" + p.string() + ")");
+      continue;
+    }
+    try {
+      require_regular_file(p, "file");
+    } catch (const IoError& e) {
+      diag.add(where, e.what());
+    }
   }
 }
 
@@ -149,6 +286,7 @@ Case load_case(const std::string& file, const std::vector<std::string>& override
         ParamSchema schema = entry->schema;
         schema.allow_key("plugin");
         block.params = schema.apply(n, file, spec.name, block.plugin, diag);
+        check_input_files(c, schema, block.params, spec.name, block.plugin, diag);
       } else {
         const auto available = registry.names(spec.plugin_kind);
         diag.add(file + ": " + spec.name + ".plugin",
@@ -188,6 +326,7 @@ Case load_case(const std::string& file, const std::vector<std::string>& override
         if (!spec.schema.find(spec.discriminator)) schema.allow_key(spec.discriminator);
       }
       block.params = schema.apply(n, file, spec.name, "", diag);
+      check_input_files(c, schema, block.params, spec.name, "", diag);
       if (!spec.discriminator.empty() && !block.params.has(spec.discriminator)) {
         const std::string v = n.get<std::string>(spec.discriminator, "");
         if (!v.empty()) block.params.set(spec.discriminator, v);

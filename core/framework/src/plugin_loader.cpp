@@ -21,7 +21,7 @@ void add_unique(std::vector<fs::path>& dirs, const fs::path& d) {
   if (d.empty()) return;
   std::error_code ec;
   fs::path canon = fs::weakly_canonical(d, ec);
-  if (ec) canon = d;
+  if (ec) canon = d;  // reported by load_all when it walks the folder
   if (std::find(dirs.begin(), dirs.end(), canon) == dirs.end()) dirs.push_back(canon);
 }
 
@@ -58,7 +58,10 @@ PluginLoader::PluginLoader(std::vector<fs::path> search_dirs) : dirs_(std::move(
 
 std::string PluginLoader::searched_text() const {
   std::vector<std::string> items;
-  for (const auto& d : dirs_) items.push_back(d.string() + (fs::is_directory(d) ? "" : " (missing)"));
+  for (const auto& d : dirs_) {
+    std::error_code ec;
+    items.push_back(d.string() + (fs::is_directory(d, ec) ? "" : " (missing)"));
+  }
   return "searched: " + join(items, ", ");
 }
 
@@ -66,17 +69,32 @@ void PluginLoader::load_all(Registry& registry) {
   registry.set_search_description(searched_text());
   for (const auto& dir : dirs_) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
+    if (!fs::is_directory(dir, ec)) {
+      // Absent is fine (the default folders need not exist); a folder that
+      // cannot be walked (a symlink loop, no permission) is the user's to fix.
+      if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+        throw ConfigError("plugin folder " + dir.string() + ": " + ec.message());
+      continue;
+    }
     std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
+    fs::directory_iterator it(dir, ec);
+    if (ec) throw ConfigError("plugin folder " + dir.string() + ": " + ec.message());
+    for (; it != fs::directory_iterator(); it.increment(ec)) {
+      if (ec) throw ConfigError("plugin folder " + dir.string() + ": " + ec.message());
+      std::error_code fec;
+      if (!is_plugin_file(it->path())) continue;
+      if (it->is_regular_file(fec)) files.push_back(it->path());
+      else if (fec) throw ConfigError("plugin file " + it->path().string() + ": " + fec.message());
+    }
     std::sort(files.begin(), files.end());  // deterministic order
     for (const auto& f : files) load_file(f, registry);
   }
 }
 
 void PluginLoader::load_file(const fs::path& file, Registry& registry) {
-  const fs::path canon = fs::weakly_canonical(file);
+  std::error_code cec;
+  const fs::path canon = fs::weakly_canonical(file, cec);
+  if (cec) throw ConfigError("plugin file " + file.string() + ": " + cec.message());
   if (std::find(loaded_.begin(), loaded_.end(), canon) != loaded_.end()) return;
   auto lib = std::make_shared<boost::dll::shared_library>();
   try {

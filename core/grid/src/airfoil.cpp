@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::grid {
 
@@ -117,6 +118,8 @@ bool parse_numbers(const std::string& s, std::vector<double>& out) {
 }  // namespace
 
 AirfoilCoordinates read_airfoil_file(const std::filesystem::path& file) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "airfoil coordinate file");
   std::ifstream in(file);
   if (!in) throw IoError(fmt::format("{}: cannot open airfoil coordinate file", file.string()));
   AirfoilCoordinates a;

@@ -25,7 +25,7 @@ BlockSpec geometry_block_spec() {
       .with_doc("naca0012 (default) | naca0012_sharp (TMR sharp TE) | naca<4 digits> (open TE) | "
                 "naca<4 digits>_sharp (closed TE) | file (then the `file` key) | a coordinate file path "
                 "(Selig or Lednicer); or give only `file PATH`");
-  airfoil.add_string("file").with_doc("coordinate file (Selig or Lednicer), relative to the case file");
+  airfoil.add_string("file").with_unit("file").with_doc("coordinate file (Selig or Lednicer), relative to the case file");
   airfoil.add_int("points", 401LL).range(21, 20001).with_unit("-").with_doc(
       "samples per surface of an analytic section before the spline fit");
   b.variants["airfoil"] = airfoil;
@@ -69,7 +69,7 @@ BlockSpec mesh_block_spec() {
       "sections are an error");
   b.variants["c_mesh"] = c;
   ParamSchema p;
-  p.add_string("file").make_required().with_doc("PLOT3D grid (formatted or unformatted, 2-D or 3-D)");
+  p.add_string("file").make_required().with_unit("file").with_doc("PLOT3D grid (formatted or unformatted, 2-D or 3-D)");
   p.add_string("nmf").with_doc("NASA neutral map file with the boundary conditions (default: detect a C- or O-grid)");
   p.add_string("boundaries").with_doc(
       "boundary conditions instead of an nmf: \"[bN] FACE [A-B [C-D]] TYPE, ...\" (1-based node ranges; TYPE "
@@ -107,6 +107,29 @@ AirfoilCoordinates airfoil_from_params(const Params& geometry, const PathResolve
                                   "file or a coordinate file path", name));
   }
   return read_airfoil_file(resolve ? resolve(path) : std::filesystem::path(path));
+}
+
+MemoryItem mesh_memory_estimate(const Case& c, double bytes_per_node) {
+  MemoryItem m;
+  if (!c.has("mesh")) return m;
+  const Params& mesh = c.params("mesh");
+  const std::string type = mesh.has("type") ? mesh.text("type") : "c_mesh";
+  if (type == "plot3d") {
+    if (!mesh.has("file")) return m;
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(c.resolve_path(mesh.text("file")), ec);
+    if (ec) return m;
+    // At least 3 single-precision coordinates per node (binary); text takes more.
+    m.bytes = static_cast<double>(bytes) / 12.0 * bytes_per_node;
+    m.keys = "mesh.file (" + std::to_string(bytes) + " bytes)";
+    return m;
+  }
+  const double wrap = mesh.has("wrap") ? static_cast<double>(mesh.integer("wrap")) : 257.0;
+  const double normal = mesh.has("normal") ? static_cast<double>(mesh.integer("normal")) : 65.0;
+  // Two node layers (the 2-D grid is one cell thick).
+  m.bytes = 2.0 * wrap * normal * bytes_per_node;
+  m.keys = fmt::format("mesh.wrap x mesh.normal = {:.0f} x {:.0f}", wrap, normal);
+  return m;
 }
 
 Grid build_airfoil_grid(const Params& geometry, const Params& mesh, const PathResolver& resolve) {

@@ -10,6 +10,7 @@
 
 #include "rotorflow/grid/plot3d.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::grid {
 
@@ -75,6 +76,8 @@ BcType nmf_type(const std::string& t, bool& known) {
 }  // namespace
 
 std::vector<BoundaryPatch> read_nmf(const std::filesystem::path& file, const Grid& grid) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "neutral map file");
   std::ifstream in(file);
   if (!in) throw IoError(fmt::format("{}: cannot open neutral map file", file.string()));
   std::string line;

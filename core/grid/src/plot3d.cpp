@@ -13,12 +13,15 @@
 #include <fmt/format.h>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::grid {
 
 namespace {
 
 std::string read_all(const std::filesystem::path& file) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "PLOT3D file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw IoError(fmt::format("{}: cannot open", file.string()));
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -159,11 +162,19 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
         const Token& t = tok[pos + static_cast<std::size_t>(b * nd + a)];
         const std::string s(t.begin, t.len);
         if (s.find_first_not_of("0123456789") != std::string::npos) return 0;
+        if (s.size() > 9)
+          throw IoError(fmt::format("{}:{}: block dimension {} is out of range (at most 999999999)", file.string(),
+                                    t.line, s));
         d[a] = std::stol(s);
         if (d[a] <= 0) return 0;
       }
       dims.push_back(d);
-      total += static_cast<std::size_t>(nd) * d[0] * d[1] * d[2];
+      // In double: three 9-digit dimensions overflow 64 bits; more values than
+      // the file holds cannot add up.
+      const double n = static_cast<double>(nd) * static_cast<double>(d[0]) * static_cast<double>(d[1]) *
+                       static_cast<double>(d[2]);
+      if (n > static_cast<double>(tok.size())) return 0;
+      total += static_cast<std::size_t>(n);
     }
     return total;
   };

@@ -18,7 +18,7 @@ BlockSpec input_block() {
   b.name = "input";
   b.required = true;
   b.doc = "the response history to fit";
-  b.schema.add_string("file").make_required().with_doc("CSV file with a header line (e.g. loads.csv of an unsteady "
+  b.schema.add_string("file").make_required().with_unit("file").with_doc("CSV file with a header line (e.g. loads.csv of an unsteady "
                                                       "run); relative to the case file");
   b.schema.add_string("column", std::string("cn")).with_doc("response column");
   b.schema.add_string("time_column", std::string("s")).with_doc("time column, semichords travelled since the step");

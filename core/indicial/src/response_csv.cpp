@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::indicial {
 namespace {
@@ -40,6 +41,8 @@ std::string join(const std::vector<std::string>& v) {
 ResponseColumns read_response_csv(const std::filesystem::path& file, const std::string& time_column,
                                   const std::string& value_column) {
   const std::string name = file.string();
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "the response file");
   std::ifstream in(file);
   if (!in) throw IoError(fmt::format("{}: cannot open the response file", name));
   std::string line;

@@ -1,5 +1,6 @@
 // C81 reader: fixed 7-column fields, continuation lines for more than 9 Mach
 // numbers, every malformed entry reported as FILE:LINE:COLUMN.
+#include <cmath>
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include "rotorflow/liftingline/c81_table.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::liftingline {
 namespace {
@@ -76,6 +78,8 @@ class Reader {
       fail(line, col, fmt::format("cannot read '{}' as {} (columns {}-{}; a value split across "
                                   "columns means the file is not fixed-width)",
                                   f, what, col + 1, col + kField));
+    if (!std::isfinite(v))
+      fail(line, col, fmt::format("'{}' is not a finite {} (columns {}-{})", f, what, col + 1, col + kField));
     return v;
   }
 
@@ -206,6 +210,8 @@ C81Table parse_c81(const std::string& text, const std::string& name, const C81Re
 }
 
 C81Table read_c81(const std::filesystem::path& file, const C81ReadOptions& options) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "C81 airfoil table");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw IoError(fmt::format("{}: cannot open C81 airfoil table", file.string()));
   std::ostringstream ss;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::liftingline {
 
@@ -52,6 +53,8 @@ ExternalInflow::ExternalInflow(std::vector<double> r, std::vector<double> psi, s
 }
 
 ExternalInflow ExternalInflow::read_csv(const std::filesystem::path& file) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "external inflow table");
   std::ifstream in(file);
   if (!in) throw IoError(fmt::format("{}: cannot open external inflow table", file.string()));
   std::map<std::pair<double, double>, double> grid;

@@ -49,7 +49,7 @@ BlockSpec airfoil_block() {
   lin.add_real("cm1", 0.0).with_unit("1/rad").with_doc("f1");
   b.variants["linear"] = lin;
   ParamSchema c81;
-  c81.add_string("file").make_required().with_doc("C81 table, relative to the case file");
+  c81.add_string("file").make_required().with_unit("file").with_doc("C81 table, relative to the case file");
   b.variants["c81"] = c81;
   return b;
 }
@@ -79,7 +79,7 @@ BlockSpec inflow_block() {
   b.doc = "induced inflow model";
   b.schema.add_choice("model", {"uniform", "drees", "external"}, std::string("uniform"))
       .with_doc("uniform momentum (hover / Glauert), Drees linear, or an external table");
-  b.schema.add_string("file", std::string("")).with_doc("external: CSV r_R,psi_deg,lambda_i (without the first 30 deg of the own tip vortex)");
+  b.schema.add_string("file", std::string("")).with_unit("file").with_doc("external: CSV r_R,psi_deg,lambda_i (without the first 30 deg of the own tip vortex)");
   b.schema.add_real("relaxation", 0.5).range(0.0, 1.0, false, true).with_unit("-").with_doc("under-relaxation of lambda_i");
   b.schema.add_int("max_iterations", 200).at_least(1).with_unit("-").with_doc("inflow iterations");
   b.schema.add_real("tolerance", 1e-9).at_least(0.0, false).with_unit("-").with_doc("on lambda_i");

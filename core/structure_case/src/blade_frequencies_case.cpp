@@ -42,7 +42,7 @@ BlockSpec blade_block_spec() {
   u.add_real("twist_deg", 0.0).with_unit("deg").with_doc("built-in pitch of the section (constant)");
   b.variants["uniform"] = u;
   ParamSchema t;
-  t.add_string("folder").make_required().with_doc("folder of the step-wise tables (mass.dat, ...), e.g. ../shared/data/uh60a");
+  t.add_string("folder").make_required().with_unit("folder").with_doc("folder of the step-wise tables (mass.dat, ...), e.g. ../shared/data/uh60a");
   t.add_choice("lag_stiffness", {"edgewise_stiffness.dat", "edgewise_stiffness2.dat"},
                std::string("edgewise_stiffness.dat"))
       .with_doc("lag stiffness table: the digitised curve edgewise_stiffness.dat reproduces the published 2nd lag "

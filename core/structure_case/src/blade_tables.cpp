@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow {
 namespace fs = std::filesystem;
@@ -36,6 +37,8 @@ double SpanTable::mean(double a, double b) const {
 }
 
 SpanTable read_span_table(const fs::path& file, double x_scale, double y_scale, const std::string& expect_unit) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "blade table");
   std::ifstream in(file);
   if (!in) throw IoError(file.string() + ": cannot open blade table");
   SpanTable t;
@@ -55,6 +58,13 @@ SpanTable read_span_table(const fs::path& file, double x_scale, double y_scale, 
     double xv, yv;
     if (!(is >> xv >> yv))
       throw IoError(file.string() + ":" + std::to_string(lineno) + ": expected two numbers 'x value', got '" + line + "'");
+    if (!std::isfinite(xv) || !std::isfinite(yv))
+      throw IoError(file.string() + ":" + std::to_string(lineno) + ": non-finite value in '" + line + "'");
+    // Masses, stiffnesses and inertias are magnitudes: a negative one is a
+    // typo or a sign convention the model does not have.
+    if (yv < 0 && (expect_unit == "kg/m" || expect_unit == "N-m^2" || expect_unit == "kg-m"))
+      throw IoError(file.string() + ":" + std::to_string(lineno) + ": negative value " + std::to_string(yv) + " (" +
+                    expect_unit + "); a mass, stiffness or inertia cannot be negative");
     if (!t.x.empty() && xv * x_scale < t.x.back())
       throw IoError(file.string() + ":" + std::to_string(lineno) + ": x decreases (" + std::to_string(xv) + ")");
     t.x.push_back(xv * x_scale);

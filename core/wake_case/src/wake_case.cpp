@@ -47,7 +47,7 @@ BlockSpec geometry_block() {
   b.variants["random"] = random;
 
   ParamSchema file;
-  file.add_string("path").make_required().with_doc("CSV x0,y0,z0,x1,y1,z1,gamma[,core_radius], relative to the case file");
+  file.add_string("path").make_required().with_unit("file").with_doc("CSV x0,y0,z0,x1,y1,z1,gamma[,core_radius], relative to the case file");
   b.variants["file"] = file;
   return b;
 }
@@ -165,6 +165,37 @@ RunStatus run_wake(RunContext& ctx) {
   return RunStatus::Converged;
 }
 
+// Segments and targets held as structures of arrays (endpoints, circulation,
+// core; positions, velocities, gradients, a reference copy) plus the
+// inducers' trees: bytes per item, rounded up.
+constexpr double kBytesPerSegment = 256.0;
+constexpr double kBytesPerTarget = 512.0;
+
+std::vector<MemoryItem> wake_memory_estimate(const Case& c) {
+  std::vector<MemoryItem> items;
+  const Params& g = c.params("geometry");
+  const std::string type = g.has("type") ? g.text("type") : "";
+  double segments = 0;
+  std::string keys;
+  if (type == "vortex_ring" && g.has("segments")) {
+    segments = static_cast<double>(g.integer("segments"));
+    keys = "geometry.segments";
+  } else if (type == "helix" && g.has("blades") && g.has("segments_per_turn") && g.has("turns")) {
+    segments = static_cast<double>(g.integer("blades")) * g.real("turns") *
+               static_cast<double>(g.integer("segments_per_turn"));
+    keys = "geometry.blades x geometry.turns x geometry.segments_per_turn";
+  } else if (type == "random" && g.has("count")) {
+    segments = static_cast<double>(g.integer("count"));
+    keys = "geometry.count";
+  }
+  if (segments > 0) items.push_back({segments * kBytesPerSegment, fmt::format("{} = {:.0f} segments", keys, segments)});
+  if (c.has("targets") && c.params("targets").has("count")) {
+    const double n = static_cast<double>(c.params("targets").integer("count"));
+    items.push_back({n * kBytesPerTarget, fmt::format("targets.count = {:.0f}", n)});
+  }
+  return items;
+}
+
 }  // namespace
 
 CaseKind make_wake_case_kind() {
@@ -173,6 +204,7 @@ CaseKind make_wake_case_kind() {
   k.doc = "velocity induced by vortex segments at targets through a WakeInducer, timed and compared (thesis 2.2.6, App. A)";
   k.blocks = {geometry_block(), core_block(), targets_block(), wake_block(), compare_block()};
   k.run = run_wake;
+  k.estimate_memory = wake_memory_estimate;
   return k;
 }
 

@@ -6,6 +6,7 @@
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/sdk/wake/velocity_error.hpp"
 #include "rotorflow/wake_case/wake_case.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::wake {
 namespace {
@@ -14,6 +15,8 @@ namespace {
 // and one header line (non-numeric first field) are skipped.
 void read_segment_file(const Case& c, const std::string& path, double rc, SegmentArrays& s) {
   const auto file = c.resolve_path(path);
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "segment file");
   std::ifstream in(file);
   if (!in)
     throw IoError(c.file + ": geometry.path: cannot open '" + file.string() +

@@ -8,6 +8,7 @@
 
 #include "rotorflow/core/output.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::wake_rotor {
 
@@ -140,6 +141,8 @@ TipVortexTrajectory tip_vortex_trajectory(const WakeGeometry& g) {
 
 TrajectoryComparison compare_tip_vortex(const TipVortexTrajectory& t, const std::filesystem::path& csv,
                                         double theta_deg) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(csv, "tip-vortex reference table");
   std::ifstream in(csv);
   if (!in) throw IoError("cannot read " + csv.string());
   std::string line;

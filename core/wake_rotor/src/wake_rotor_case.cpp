@@ -97,7 +97,7 @@ BlockSpec reference_block() {
   b.name = "reference";
   b.doc = "measured data to compare with (optional)";
   auto& s = b.schema;
-  s.add_string("tip_vortex_csv", std::string("")).with_doc("theta_deg,CT,quantity,wake_age_deg,value (relative to the case file)");
+  s.add_string("tip_vortex_csv", std::string("")).with_unit("file").with_doc("theta_deg,CT,quantity,wake_age_deg,value (relative to the case file)");
   s.add_real("ct_measured", 0.0).at_least(0.0).with_unit("-").with_doc("measured CT (0: none)");
   return b;
 }

@@ -26,6 +26,11 @@ namespace rotorflow {
 void register_flow_case_kinds(CaseKindTable& table);
 
 namespace flow {
+// Peak memory of a flow run per grid node (state, residuals, metrics, LU-SGS,
+// turbulence, outputs), from the max RSS of runs, rounded up; `check` and
+// `run` refuse grids beyond --max-memory with it before allocating.
+inline constexpr double kFlowBytesPerNode = 4096.0;
+
 CaseKind airfoil_case_kind();
 RunStatus run_airfoil(RunContext& ctx);
 

@@ -98,6 +98,14 @@ struct RunContext {
   nlohmann::json& summary;
 };
 
+// One large allocation a case will make, estimated from its parameters before
+// anything is allocated: bytes, and the keys that set its size
+// ("mesh.wrap x mesh.normal").
+struct MemoryItem {
+  double bytes = 0;
+  std::string keys;
+};
+
 struct CaseKind {
   std::string name;
   std::string doc;
@@ -114,7 +122,19 @@ struct CaseKind {
   // a plugin named inside a model block), called by load_case after
   // `validate`, so `rotorflow check` reports them too; throws ConfigError.
   std::function<void(const Case&, const Registry&)> validate_plugins;
+  // Optional estimate of the memory a run of the case needs (the largest
+  // arrays, from the sizes in its parameters); `check` and `run` refuse a case
+  // whose estimate exceeds --max-memory, naming the keys (issue 18, class 2).
+  std::function<std::vector<MemoryItem>(const Case&)> estimate_memory;
 };
+
+// The default --max-memory: the machine's physical memory, or the cgroup limit
+// of this process when it is smaller, in bytes.
+double default_memory_limit();
+
+// Throws ConfigError when the kind's estimate of `c` exceeds `limit_bytes`,
+// naming the case file, the keys and both sizes.
+void check_memory(const Case& c, const CaseKind& kind, double limit_bytes);
 
 class CaseKindTable {
  public:

@@ -11,18 +11,46 @@ namespace rotorflow {
 // Writes `bytes` to `path` atomically. Throws IoError naming the file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& bytes);
 
-// Streams rows to a CSV file; header first. Throws IoError if it cannot open.
+// The output folder of one run (DESIGN.md §5), held for the run's lifetime:
+// an exclusive lock (a second run into the folder is refused with ConfigError
+// naming the holder's pid), leftover `*.tmp.<pid>` files of killed runs
+// removed, and the result files of a previous run (summary.json, fields,
+// CSVs other than history.csv, plots) removed so none stays beside the new
+// run's outputs. Checkpoints and history.csv stay: a restart continues them.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const std::filesystem::path& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  const std::filesystem::path& path() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  int fd_ = -1;
+};
+
+// Streams rows to a CSV file; header first. Throws IoError if it cannot open,
+// and IoError with the system's reason (e.g. "No space left on device") when a
+// row or a flush cannot be written.
 class CsvWriter {
  public:
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns,
             const std::string& comment = "");
+  // Continues `path` after a restart: keeps its header and the rows whose
+  // first column is <= `last_kept` (rows a killed run wrote past its
+  // checkpoint, and a torn last line, are dropped), then appends. A missing
+  // file or one with another header starts afresh.
+  static CsvWriter resume(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                          double last_kept, const std::string& comment = "");
   void row(const std::vector<double>& values);
-  void flush() { out_.flush(); }
+  void flush();
 
  private:
   std::filesystem::path path_;
   std::ofstream out_;
   std::size_t columns_;
+  CsvWriter(const std::filesystem::path& path, std::size_t columns, std::ios::openmode mode);
 };
 
 }  // namespace rotorflow

@@ -30,6 +30,11 @@ BlockSpec geometry_block_spec();
 //           wall (inviscid | viscous, for the automatic detection)
 BlockSpec mesh_block_spec();
 
+// Memory of the flow solve on the grid the mesh block describes, estimated
+// from its sizes before anything is built (wrap x normal nodes of a C-mesh;
+// a PLOT3D file's size bounds its nodes): `bytes_per_node` is the solver's.
+MemoryItem mesh_memory_estimate(const Case& c, double bytes_per_node);
+
 using PathResolver = std::function<std::filesystem::path(const std::string&)>;
 
 // The section the geometry block describes (throws ConfigError / IoError).

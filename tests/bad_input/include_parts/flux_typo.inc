@@ -1,0 +1,1 @@
+flux { plugin roe; limiter koren; entropy_fx 0.1 }
