@@ -190,8 +190,9 @@ std::string ParamSpec::check(const ParamValue& v) const {
     // Models hold counts in `int`: an integer is limited to the 32-bit range
     // unless its spec declares wider bounds, so nothing truncates it later
     // (2147483648 iterations would otherwise run 0).
-    const double lo = min && *min < kIntParamMin ? *min : kIntParamMin;
-    const double hi = max && *max > kIntParamMax ? *max : kIntParamMax;
+    // (The declared bounds, already checked, narrow the range when inside it.)
+    const double lo = min ? *min : kIntParamMin;
+    const double hi = max ? *max : kIntParamMax;
     const double x = static_cast<double>(*i);
     if (x < lo || x > hi)
       return format_real(lo) + " <= " + name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1) +

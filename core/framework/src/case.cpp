@@ -117,16 +117,30 @@ std::string read_info_text(const fs::path& file, const fs::path& root, const std
 }
 
 // Nesting depth of INFO (braces) or JSON (braces and brackets), outside quoted strings.
+// INFO text is scanned as written (before normalize_info), so the line number
+// is the file's: ';' starting a line is a comment, quotes end at the line end.
 void refuse_deep_nesting(const std::string& file, const std::string& text, bool json) {
   int depth = 0;
-  bool in_quote = false;
+  bool in_quote = false, in_comment = false, line_has_content = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    if (c == '\n' && !json) {
+      in_quote = in_comment = line_has_content = false;
+      continue;
+    }
+    if (in_comment) continue;
     if (in_quote) {
       if (c == '\\') ++i;
       else if (c == '"') in_quote = false;
-      else if (c == '\n' && !json) in_quote = false;
       continue;
+    }
+    if (!json) {  // as normalize_info reads it
+      if (c == ';') {
+        in_comment = !line_has_content;
+        line_has_content = false;
+        continue;
+      }
+      line_has_content = c == '{' || c == '}' ? false : line_has_content || (c != ' ' && c != '\t' && c != '\r');
     }
     if (c == '"') in_quote = true;
     else if (c == '{' || (json && c == '[')) {
@@ -150,12 +164,13 @@ pt::ptree read_tree(const std::string& file) {
       std::error_code ec;
       fs::path root = fs::weakly_canonical(fs::absolute(file).parent_path(), ec);
       if (ec) root = fs::absolute(file).parent_path();
-      text = normalize_info(read_info_text(file, root, file, 0));
+      text = read_info_text(file, root, file, 0);
     }
   } catch (const IoError& e) {
     throw ConfigError(e.what());
   }
   refuse_deep_nesting(file, text, json);
+  if (!json) text = normalize_info(text);
   pt::ptree tree;
   try {
     std::istringstream is(text);

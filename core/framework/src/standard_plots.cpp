@@ -29,6 +29,10 @@ struct Table {
 };
 
 bool read_csv(const fs::path& p, Table& t) {
+  // Only regular files of a sane size: an output replaced by /dev/full or a
+  // FIFO would read forever.
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec) || fs::file_size(p, ec) > (std::uintmax_t(1) << 30)) return false;
   std::ifstream in(p);
   if (!in) return false;
   std::string line;

@@ -27,9 +27,11 @@ void register_flow_case_kinds(CaseKindTable& table);
 
 namespace flow {
 // Peak memory of a flow run per grid node (state, residuals, metrics, LU-SGS,
-// turbulence, outputs), from the max RSS of runs, rounded up; `check` and
-// `run` refuse grids beyond --max-memory with it before allocating.
-inline constexpr double kFlowBytesPerNode = 4096.0;
+// turbulence, outputs): the max RSS of a thin-layer SA run grows by about
+// 540 bytes per node from 129x33 to 513x129 (two node layers); doubled for
+// the time levels of unsteady runs and the outputs. `check` and `run` refuse
+// grids beyond --max-memory with it before allocating.
+inline constexpr double kFlowBytesPerNode = 1024.0;
 
 CaseKind airfoil_case_kind();
 RunStatus run_airfoil(RunContext& ctx);
