@@ -144,6 +144,11 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
   int ndim = 0;
   if (first_line_count == 1) {
     nb = token_int(file, tok[0], "number of blocks");
+    // Each block needs at least its dimensions: a count beyond the file's
+    // values is a bad header, not an allocation (nor an overflow of nb * 3).
+    if (static_cast<std::size_t>(nb) > tok.size())
+      throw IoError(fmt::format("{}:{}: block count {} is more than the {} values the file holds", file.string(),
+                                tok[0].line, nb, tok.size()));
     pos = 1;
   } else if (first_line_count == 2 || first_line_count == 3) {
     ndim = first_line_count;  // single block without a block count
@@ -190,7 +195,9 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
       const auto need3 = total_for(3, dims);
       const auto need2 = total_for(2, dims);
       throw IoError(fmt::format("{}:{}: {} block(s): the file holds {} values after the header, expected {} (3-D) "
-                                "or {} (2-D)", file.string(), tok[0].line, nb, tok.size() - pos - nb * 3, need3,
+                                "or {} (2-D)", file.string(), tok[0].line, nb,
+                                // never negative (an unsigned wrap printed 18446744073709551615)
+                                tok.size() > pos + nb * 3 ? tok.size() - pos - nb * 3 : 0, need3,
                                 need2));
     }
   } else {

@@ -18,7 +18,9 @@ BlockSpec input_block() {
   b.name = "input";
   b.required = true;
   b.doc = "the response history to fit";
-  b.schema.add_string("file").make_required().with_unit("file").with_doc("CSV file with a header line (e.g. loads.csv of an unsteady "
+  // Not declared with unit "file" (which `check` opens): it is usually the
+  // loads.csv of a run made after this case file is written.
+  b.schema.add_string("file").make_required().with_doc("CSV file with a header line (e.g. loads.csv of an unsteady "
                                                       "run); relative to the case file");
   b.schema.add_string("column", std::string("cn")).with_doc("response column");
   b.schema.add_string("time_column", std::string("s")).with_doc("time column, semichords travelled since the step");
