@@ -191,3 +191,58 @@ TEST_F(Fixture, CaseKindValidateRunsAfterTheSchemasPass) {
   EXPECT_NE(problems(write("s2.info", "case { kind sweep }\ntable { machs 0.5,x }\n")), "");
   EXPECT_EQ(calls, 2);
 }
+
+// ---- Issue 18: classes 1, 4, 6 and 10 in the case-file reader ----
+
+TEST_F(Fixture, DeepNestingIsRefusedBeforeParsing) {
+  std::string deep = "flow { mach 0.5 }\nx {";
+  for (int i = 0; i < 1000; ++i) deep += " a {";
+  for (int i = 0; i < 1000; ++i) deep += " }";
+  deep += " }\n";
+  EXPECT_NE(problems(write("deep.info", deep)).find("deep.info:2: blocks nested deeper than 64 levels"),
+            std::string::npos);
+  std::string json = "{\"flow\": {\"mach\": 0.5, \"x\": ";
+  for (int i = 0; i < 1000; ++i) json += "[";
+  for (int i = 0; i < 1000; ++i) json += "]";
+  json += "}}";
+  EXPECT_NE(problems(write("deep.json", json)).find("blocks nested deeper than 64 levels"), std::string::npos);
+  // Braces in comments and quoted strings do not count.
+  EXPECT_EQ(problems(write("braces.info", "; {{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{{\n"
+                                          "flow { mach 0.5 }\n")),
+            "");
+}
+
+TEST_F(Fixture, NulBytesAndByteOrderMarks) {
+  EXPECT_NE(problems(write("nul.info", std::string("flow { mach 0.5 }\nmesh { wrap 1") + '\0' + "29 }\n"))
+                .find("nul.info:2: NUL byte in the case file"),
+            std::string::npos);
+  EXPECT_EQ(problems(write("bom.info", "\xEF\xBB\xBF" "flow { mach 0.5 }\n")), "");
+  EXPECT_EQ(problems(write("bom.json", "\xEF\xBB\xBF{\"flow\": {\"mach\": 0.5}}")), "");
+}
+
+TEST_F(Fixture, SetPathsWithEmptyKeysAreRefused) {
+  const std::string f = write("ok.info", "flow { mach 0.5 }\n");
+  for (const char* s : {"flow.=5", ".mach=5", "flow..mach=5"})
+    EXPECT_NE(problems(f, {s}).find("got an empty key"), std::string::npos) << s;
+}
+
+TEST_F(Fixture, IncludesStayInsideTheCaseFolder) {
+  fs::create_directories(dir / "parts");
+  write("parts/flow.inc", "flow { mach 0.5 }\n");
+  EXPECT_EQ(problems(write("inc.info", "#include \"parts/flow.inc\"\nmesh { wrap 129 }\n")), "");
+  const std::string outside = problems(write("outside.info", "#include \"/etc/passwd\"\nflow { mach 0.5 }\n"));
+  EXPECT_NE(outside.find("outside.info:1: #include \"/etc/passwd\" is outside the case file's folder"),
+            std::string::npos)
+      << outside;
+  EXPECT_EQ(outside.find("root:"), std::string::npos) << outside;
+  EXPECT_NE(problems(write("up.info", "#include \"../x.info\"\nflow { mach 0.5 }\n")).find("is outside"),
+            std::string::npos);
+  // A recursive include ends with a clear error, not a stack overflow.
+  write("self.info", "#include \"self.info\"\n");
+  EXPECT_NE(problems((dir / "self.info").string()).find("includes nested deeper than 16 levels"), std::string::npos);
+}
+
+TEST_F(Fixture, NonRegularCaseFilesAreRefused) {
+  EXPECT_NE(problems(dir.string()).find("a directory, not a regular file"), std::string::npos);
+  EXPECT_NE(problems("/dev/zero").find("a character device, not a regular file"), std::string::npos);
+}

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -85,5 +86,62 @@ TEST(Plots, StandardPlotsFromHistoryAndSurface) {
   const auto files = write_standard_plots(dir);
   EXPECT_EQ(files.size(), 3u);
   for (const auto& f : files) EXPECT_TRUE(fs::file_size(f) > 1000) << f;
+  fs::remove_all(dir);
+}
+
+// Issue 18, class 8: a restart continues a CSV after its checkpoint's row.
+TEST(Output, CsvResumeKeepsRowsUpToTheCheckpointAndDropsATornLine) {
+  const fs::path dir = fs::temp_directory_path() / ("rotorflow_test_resume_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path f = dir / "history.csv";
+  std::ofstream(f) << "# comment\niteration,cl\n1,0.1\n2,0.2\n3,0.3\n4,0.4\n5,0.";  // torn last line
+  {
+    CsvWriter w = CsvWriter::resume(f, {"iteration", "cl"}, 3, "comment");
+    w.row({4, 0.44});
+    w.flush();
+  }
+  std::ifstream in(f);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text, "# comment\niteration,cl\n1,0.1\n2,0.2\n3,0.3\n4,0.44\n");
+  // Another header: a fresh file.
+  {
+    CsvWriter w = CsvWriter::resume(f, {"step", "cl"}, 3);
+    w.row({1, 1});
+  }
+  std::ifstream in2(f);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in2)), {}), "step,cl\n1,1\n");
+  fs::remove_all(dir);
+}
+
+TEST(Output, OutputFolderIsExclusiveAndClearsLeftovers) {
+  const fs::path dir = fs::temp_directory_path() / ("rotorflow_test_folder_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "plots");
+  for (const char* f : {"summary.json", "surface.csv", "history.csv", "checkpoint.bin", "checkpoint.bin.tmp.4242",
+                        "plots/convergence.png", "notes.txt"})
+    std::ofstream(dir / f) << "old";
+  {
+    const OutputFolder held(dir, /*restarting=*/true);
+    EXPECT_FALSE(fs::exists(dir / "summary.json"));
+    EXPECT_FALSE(fs::exists(dir / "surface.csv"));
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.bin.tmp.4242"));
+    EXPECT_FALSE(fs::exists(dir / "plots/convergence.png"));
+    EXPECT_TRUE(fs::exists(dir / "history.csv"));  // continued by the restart
+    EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
+    EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not a result of ours
+    // flock locks are per open file description: a second holder in this
+    // process is refused as another process would be.
+    try {
+      const OutputFolder second(dir, false);
+      FAIL() << "second holder accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("in use by another run (pid " + std::to_string(::getpid()) + ")"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  const OutputFolder again(dir, false);  // released with the first
+  EXPECT_FALSE(fs::exists(dir / "history.csv"));
   fs::remove_all(dir);
 }

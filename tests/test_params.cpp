@@ -109,3 +109,52 @@ TEST(Strings, SuggestionsOnlyForPlausibleTypos) {
   EXPECT_EQ(closest_match("spalart", {"none", "baldwin_lomax"}), "");
   EXPECT_EQ(levenshtein("kitten", "sitting"), 3u);
 }
+
+// Issue 18, class 3: integers are 64-bit literals, range-checked; without a
+// declared bound of their own, limited to the 32-bit range the models use.
+TEST(Params, IntegersBeyond32BitsAreRefusedNotTruncated) {
+  ParamSchema s;
+  s.add_int("iterations", 10).at_least(1);
+  s.add_int("seed", 1).range(0, 9.0e18);  // a declared wider range is honoured
+  Diagnostics diag;
+  apply(s, "iterations 2147483647", diag);
+  EXPECT_TRUE(diag.empty()) << join(diag.problems, "\n");
+  apply(s, "iterations 2147483648", diag);
+  ASSERT_EQ(diag.problems.size(), 1u);
+  EXPECT_NE(diag.problems[0].find("'iterations' = 2147483648 violates 1 <= iterations <= 2147483647"),
+            std::string::npos)
+      << diag.problems[0];
+  Diagnostics d2;
+  apply(s, "iterations 99999999999999999999", d2);
+  ASSERT_EQ(d2.problems.size(), 1u);
+  EXPECT_NE(d2.problems[0].find("beyond the 64-bit integer range"), std::string::npos) << d2.problems[0];
+  Diagnostics d3;
+  const Params p = apply(s, "seed 4294967296", d3);
+  EXPECT_TRUE(d3.empty()) << join(d3.problems, "\n");
+  EXPECT_EQ(p.integer("seed"), 4294967296LL);
+}
+
+// Issue 18, class 4: a key the caller handles (`plugin`) given twice is an error.
+TEST(Params, AllowedKeysGivenTwiceAreReported) {
+  ParamSchema s = roe_like();
+  s.allow_key("plugin");
+  Diagnostics diag;
+  apply(s, "plugin roe; plugin hllc; radius 1", diag);
+  ASSERT_EQ(diag.problems.size(), 1u);
+  EXPECT_NE(diag.problems[0].find("flux.plugin (roe): parameter 'plugin' is given more than once"), std::string::npos)
+      << diag.problems[0];
+}
+
+// Issue 18, class 6: a list of problems is capped, then counted.
+TEST(Params, LongProblemListsAreSummarised) {
+  Diagnostics diag;
+  for (int i = 0; i < 200000; ++i) diag.add("f: b.k" + std::to_string(i), "unknown parameter");
+  try {
+    diag.throw_if_any();
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_LT(m.size(), 4000u);
+    EXPECT_NE(m.find("... and 199980 more problems (200000 in total; the first 20 are shown)"), std::string::npos);
+  }
+}

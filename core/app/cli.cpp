@@ -183,7 +183,7 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
     }
   }
   // Locked for the whole run; stale results of an earlier run removed.
-  const OutputFolder folder(out_dir);
+  const OutputFolder folder(out_dir, restart.has_value());
 
   std::optional<tbb::global_control> limit;
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);

@@ -103,9 +103,39 @@ CaseKind airfoil_case_kind() {
   return k;
 }
 
+namespace {
+// Errors of the grid module name what is wrong, not where in the case file:
+// "FILE: mesh.file: ..." (PLOT3D) or "FILE: mesh: ..." (a generated C-mesh).
+template <class E>
+[[noreturn]] void rethrow_in_mesh_block(const Case& c, const E& e) {
+  const std::string m = e.what();
+  if (m.rfind(c.file, 0) == 0) throw E(m);
+  const bool plot3d = c.params("mesh").has("type") && c.params("mesh").text("type") == "plot3d";
+  // A coordinate file's own errors start with its path.
+  const Params* geo = c.has("geometry") ? &c.params("geometry") : nullptr;
+  const bool from_airfoil_file =
+      geo && ((geo->has("file") && m.find(geo->text("file")) != std::string::npos) ||
+              (geo->has("airfoil") && m.find(geo->text("airfoil")) != std::string::npos));
+  const std::string where = m.rfind("mesh.", 0) == 0 || m.rfind("geometry.", 0) == 0 ? ""
+                            : from_airfoil_file                                      ? "geometry: "
+                            : plot3d                                                 ? "mesh.file: "
+                                                                                     : "mesh: ";
+  throw E(c.file + ": " + where + m);
+}
+}  // namespace
+
 grid::Grid airfoil_case_grid(const Case& c, bool viscous_run, Progress& progress) {
-  grid::Grid g = grid::build_airfoil_grid(c.params("geometry"), c.params("mesh"),
-                                          [&](const std::string& p) { return c.resolve_path(p); });
+  grid::Grid g;
+  try {
+    g = grid::build_airfoil_grid(c.params("geometry"), c.params("mesh"),
+                                 [&](const std::string& p) { return c.resolve_path(p); });
+  } catch (const ConfigError& e) {
+    rethrow_in_mesh_block(c, e);
+  } catch (const GridError& e) {
+    rethrow_in_mesh_block(c, e);
+  } catch (const IoError& e) {
+    rethrow_in_mesh_block(c, e);
+  }
   int viscous = 0;
   for (auto& p : g.patches)
     if (p.type == grid::BcType::ViscousWall) ++viscous;

@@ -123,11 +123,13 @@ void CsvWriter::flush() {
 namespace {
 
 // Result files a run writes (DESIGN.md §5) that would otherwise stay from an
-// earlier run beside this run's outputs. history.csv and checkpoints are kept.
-bool is_stale_result(const fs::path& p) {
+// earlier run beside this run's outputs. Checkpoints are kept, and so are the
+// time series a restart continues.
+bool is_stale_result(const fs::path& p, bool restarting) {
   const std::string name = p.filename().string();
   const std::string ext = p.extension().string();
-  if (name == "history.csv" || name.rfind("checkpoint", 0) == 0) return false;
+  if (name.rfind("checkpoint", 0) == 0) return false;
+  if (restarting && (name == "history.csv" || name == "loads.csv")) return false;
   return name == "summary.json" || name == "grid.xyz" || name == "solution.q" || ext == ".csv" || ext == ".vts" ||
          ext == ".cgns";
 }
@@ -142,7 +144,7 @@ bool is_leftover_tmp(const fs::path& p) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(const fs::path& dir) : dir_(dir) {
+OutputFolder::OutputFolder(const fs::path& dir, bool restarting) : dir_(dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir, ec))
@@ -174,7 +176,7 @@ OutputFolder::OutputFolder(const fs::path& dir) : dir_(dir) {
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     std::error_code ec2;
     if (!e.is_regular_file(ec2)) continue;
-    if (is_leftover_tmp(e.path()) || is_stale_result(e.path())) remove.push_back(e.path());
+    if (is_leftover_tmp(e.path()) || is_stale_result(e.path(), restarting)) remove.push_back(e.path());
   }
   for (const auto& e : fs::directory_iterator(dir / "plots", ec)) {
     std::error_code ec2;

@@ -15,11 +15,12 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& byt
 // an exclusive lock (a second run into the folder is refused with ConfigError
 // naming the holder's pid), leftover `*.tmp.<pid>` files of killed runs
 // removed, and the result files of a previous run (summary.json, fields,
-// CSVs other than history.csv, plots) removed so none stays beside the new
-// run's outputs. Checkpoints and history.csv stay: a restart continues them.
+// CSVs, plots) removed so none stays beside the new
+// run's outputs. Checkpoints stay; so do the time series a restart continues
+// (history.csv, loads.csv) when `restarting`.
 class OutputFolder {
  public:
-  explicit OutputFolder(const std::filesystem::path& dir);
+  OutputFolder(const std::filesystem::path& dir, bool restarting);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
