@@ -116,7 +116,9 @@ template <class E>
   const bool from_airfoil_file =
       geo && ((geo->has("file") && m.find(geo->text("file")) != std::string::npos) ||
               (geo->has("airfoil") && m.find(geo->text("airfoil")) != std::string::npos));
-  const std::string where = m.rfind("mesh.", 0) == 0 || m.rfind("geometry.", 0) == 0 ? ""
+  const bool names_block = m.rfind("mesh.", 0) == 0 || m.rfind("mesh:", 0) == 0 || m.rfind("geometry.", 0) == 0 ||
+                           m.rfind("geometry:", 0) == 0;
+  const std::string where = names_block ? ""
                             : from_airfoil_file                                      ? "geometry: "
                             : plot3d                                                 ? "mesh.file: "
                                                                                      : "mesh: ";

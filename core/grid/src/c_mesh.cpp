@@ -20,14 +20,18 @@ using P2 = std::array<double, 2>;
 double geometric_ratio(double first, int steps, double total) {
   if (first * steps >= total)
     throw ConfigError(
-        fmt::format("mesh: wall_spacing {} x {} steps already reaches the far field at {} chords; "
+        fmt::format("mesh.wall_spacing: {} x {} steps already reaches the far field at {} chords; "
                     "use a smaller wall_spacing or fewer normal points",
                     first, steps, total));
   double lo = 1.0 + 1e-12, hi = 10.0;
   auto sum = [&](double r) { return first * (std::pow(r, steps) - 1) / (r - 1); };
+  // Even a stretching ratio of 10 per step falls short: the far field is too
+  // far for `normal` points (1e300 chords), whatever the wall spacing.
   if (sum(hi) < total)
-    throw ConfigError(
-        fmt::format("mesh: wall_spacing {} is too small to reach {} chords in {} steps", first, total, steps));
+    throw ConfigError(fmt::format("mesh.farfield_chords: {} chords cannot be reached from a wall spacing of {} in {} "
+                                  "steps (stretching ratio at most 10); use a smaller farfield_chords, or more "
+                                  "normal points or a larger wall_spacing",
+                                  total, first, steps));
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     (sum(mid) < total ? lo : hi) = mid;
