@@ -22,6 +22,17 @@ endif()
 set(ROTORFLOW_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
 option(ROTORFLOW_BUILD_TESTS "Build the tests" ON)
 option(ROTORFLOW_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets of the case-file, PLOT3D and C81 readers (fuzz/; clang only).
+option(ROTORFLOW_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(ROTORFLOW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ROTORFLOW_FUZZ needs clang (e.g. CXX=clang++-14)")
+  endif()
+  # Everything instrumented for coverage and checked by ASan/UBSan; the fuzz
+  # executables add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(ROTORFLOW_SANITIZE)
   add_compile_options(-fsanitize=${ROTORFLOW_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${ROTORFLOW_SANITIZE})
@@ -85,6 +96,9 @@ endforeach()
 
 if(ROTORFLOW_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(ROTORFLOW_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 # A subset build (ROTORFLOW_ONLY) lacks the plugins the benchmarks load.
 if(ROTORFLOW_BUILD_BENCH AND benchmark_FOUND AND NOT ROTORFLOW_ONLY)
