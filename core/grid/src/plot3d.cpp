@@ -203,9 +203,16 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
   } else {
     for (int a = 0; a < ndim; ++a) token_int(file, tok[a], "block dimension");
     const auto need = total_for(ndim, dims);
-    if (pos + ndim + need != tok.size())
-      throw IoError(fmt::format("{}:{}: block of {} x {} x {} needs {} values, the file holds {}", file.string(),
-                                tok[0].line, dims[0][0], dims[0][1], dims[0][2], need, tok.size() - ndim));
+    // need == 0: the dimensions ask for more values than the file holds (found
+    // by the PLOT3D fuzz target: "3 1" read six values past the end).
+    if (need == 0 || pos + ndim + need != tok.size()) {
+      if (dims.empty())
+        throw IoError(fmt::format("{}:{}: bad block dimensions", file.string(), tok[0].line));
+      const double want = static_cast<double>(ndim) * static_cast<double>(dims[0][0]) *
+                          static_cast<double>(dims[0][1]) * static_cast<double>(dims[0][2]);
+      throw IoError(fmt::format("{}:{}: block of {} x {} x {} needs {:.0f} values, the file holds {}", file.string(),
+                                tok[0].line, dims[0][0], dims[0][1], dims[0][2], want, tok.size() - ndim));
+    }
   }
   pos += static_cast<std::size_t>(nb * ndim);
   Grid g;

@@ -17,6 +17,7 @@
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/structure_case/blade_frequencies.hpp"
 #include "rotorflow/structure_case/blade_tables.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow {
 namespace {
@@ -174,6 +175,15 @@ void validate_rotor(const Case& c) {
     if (n != a.reals("airfoil_r_R").size())
       throw ConfigError(fmt::format("{}: aerodynamics.airfoils: {} files for {} sections in airfoil_r_R (expected equal counts)",
                                     c.file, n, a.reals("airfoil_r_R").size()));
+    // `check` opens the tables too (issue 18): a missing one fails here, not after set-up.
+    for (const std::string& id : split_words(a.text("airfoils"))) {
+      if (id == "linear") continue;
+      try {
+        require_regular_file(c.resolve_path(id), "C81 airfoil table");
+      } catch (const IoError& e) {
+        throw ConfigError(fmt::format("{}: aerodynamics.airfoils: {}", c.file, e.what()));
+      }
+    }
   }
   const Params& t = c.params("trim");
   if (t.text("type") == "wind_tunnel" && t.has("ct_sigma") == t.has("thrust_N"))
