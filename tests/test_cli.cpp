@@ -298,7 +298,7 @@ TEST(CliReliability, SecondRunIntoALockedFolderIsRefusedNamingTheHolder) {
 TEST(CliReliability, TwoConcurrentRunsIntoOneFolderOneRefused) {
   if (!has_kind("airfoil")) GTEST_SKIP() << "no airfoil kind in this build";
   const fs::path d = fresh_dir("two_runs");
-  write_text(d / "c.info", small_case("two", 400, 400));
+  write_text(d / "c.info", small_case("two", 100, 100));
   const std::string cmd = "run " + d.string() + "/c.info --quiet --out " + (d / "out").string();
   // Both started at once; exactly one holds the folder.
   const std::string exe = ROTORFLOW_EXE;
