@@ -358,4 +358,11 @@ TEST(CliReliability, FullDiskIsAnErrorWithTheSystemsReason) {
   const Result r = run("run " + (d / "c.info").string() + " --quiet --out " + (d / "out").string());
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  // A small CSV written at the end fails only at its last flush (in the
+  // writer's destructor): recorded there, and the run still fails with it.
+  fs::remove(d / "out" / "history.csv");
+  fs::create_symlink("/dev/full", d / "out" / "surface.csv");
+  const Result s = run("run " + (d / "c.info").string() + " --quiet --out " + (d / "out").string());
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_NE(s.output.find("surface.csv: No space left on device"), std::string::npos) << s.output;
 }

@@ -194,6 +194,12 @@ int cmd_run(Environment& env, const std::string& case_file, const std::vector<st
                  restart ? std::optional<fs::path>(*restart) : std::nullopt, progress, summary};
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome = run_guarded([&] { return kind.run(ctx); });
+  // Outputs whose last write failed (a full disk) fail the run with the reason.
+  if (const auto lost = take_output_errors(); !lost.empty() && outcome.message.empty()) {
+    outcome.status = RunStatus::Failed;
+    outcome.bad_input = true;  // exit 2, as every IoError
+    outcome.message = join(lost, "\n");
+  }
   // Every message names the case file first (FILE: block.key: ...), also the
   // run-time ones of modules that do not know it (mesh, grid, airfoil, motion).
   if (!outcome.message.empty() && outcome.message.rfind(case_file, 0) != 0)

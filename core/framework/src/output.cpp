@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -110,6 +111,29 @@ void CsvWriter::row(const std::vector<double>& values) {
   errno = 0;
   out_ << line << '\n';
   if (!out_) throw IoError("cannot write " + path_.string() + (errno ? std::string(": ") + std::strerror(errno) : ""));
+}
+
+namespace {
+std::mutex output_errors_mutex;
+std::vector<std::string> output_errors;
+}  // namespace
+
+std::vector<std::string> take_output_errors() {
+  std::lock_guard<std::mutex> lock(output_errors_mutex);
+  std::vector<std::string> out;
+  out.swap(output_errors);
+  return out;
+}
+
+CsvWriter::~CsvWriter() {
+  if (!out_.is_open()) return;  // moved from
+  errno = 0;
+  out_.flush();
+  if (!out_) {
+    std::lock_guard<std::mutex> lock(output_errors_mutex);
+    output_errors.push_back("cannot write " + path_.string() +
+                            (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+  }
 }
 
 void CsvWriter::flush() {

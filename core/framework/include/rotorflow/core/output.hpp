@@ -11,6 +11,11 @@ namespace rotorflow {
 // Writes `bytes` to `path` atomically. Throws IoError naming the file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& bytes);
 
+// Write errors found where they could not be thrown (a CsvWriter's last
+// flush in its destructor), each naming the file and the system's reason;
+// returns them and clears the list.
+std::vector<std::string> take_output_errors();
+
 // The output folder of one run (DESIGN.md §5), held for the run's lifetime:
 // an exclusive lock (a second run into the folder is refused with ConfigError
 // naming the holder's pid), leftover `*.tmp.<pid>` files of killed runs
@@ -46,6 +51,12 @@ class CsvWriter {
                           double last_kept, const std::string& comment = "");
   void row(const std::vector<double>& values);
   void flush();
+  // Flushes; a failure here cannot throw, so it is recorded for
+  // take_output_errors() (the CLI fails the run with it: a full disk must not
+  // exit 0).
+  ~CsvWriter();
+  CsvWriter(CsvWriter&&) = default;
+  CsvWriter& operator=(CsvWriter&&) = default;
 
  private:
   std::filesystem::path path_;
