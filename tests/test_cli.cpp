@@ -113,7 +113,10 @@ TEST(Cli, BadInputCorpusExitsTwoWithTheExpectedMessages) {
       else if (!line.empty()) must_contain.push_back(line);
     }
     std::string args = command + " " + f.string();
-    if (command == "run") args += " --out " + (fs::temp_directory_path() / "rf_bad_input").string();
+    // One folder per test process: runs lock their output folder, and other
+    // builds' suites may run the corpus at the same time.
+    if (command == "run")
+      args += " --out " + (fs::temp_directory_path() / ("rf_bad_input_" + std::to_string(::getpid()))).string();
     args += extra;
     const Result r = run(args);
 #ifdef ROTORFLOW_SUBSET_BUILD

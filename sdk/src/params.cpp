@@ -369,7 +369,7 @@ Params ParamSchema::apply(const pt::ptree& node, const std::string& file, const 
     bool ok = true;
     switch (spec->type) {
       case ParamType::Bool: {
-        bool b;
+        bool b = false;  // read below also when the text is not a bool
         ok = parse_bool(text, b);
         value = b;
         break;
@@ -387,7 +387,7 @@ Params ParamSchema::apply(const pt::ptree& node, const std::string& file, const 
         break;
       }
       case ParamType::Real: {
-        double d;
+        double d = 0.0;
         ok = parse_real(text, d);
         value = d;
         break;

@@ -147,6 +147,7 @@ std::vector<double> FlowSolver::restore_checkpoint_bytes(const std::string& s, c
     throw IoError(fmt::format("{}: not a checkpoint of this case ({})", name, why));
   };
   auto get = [&](void* dst, std::size_t bytes) {
+    if (bytes == 0) return;  // an empty record: dst may be null (UBSan, memcpy)
     if (bytes > s.size() - pos) fail("file too short");
     std::memcpy(dst, s.data() + pos, bytes);
     pos += bytes;
