@@ -99,12 +99,45 @@ CaseKind airfoil_case_kind() {
   k.blocks.push_back(vortex);
   k.run = run_airfoil;
   k.restartable = true;
+  k.estimate_memory = [](const Case& c) { return std::vector<MemoryItem>{grid::mesh_memory_estimate(c, kFlowBytesPerNode)}; };
   return k;
 }
 
+namespace {
+// Errors of the grid module name what is wrong, not where in the case file:
+// "FILE: mesh.file: ..." (PLOT3D) or "FILE: mesh: ..." (a generated C-mesh).
+template <class E>
+[[noreturn]] void rethrow_in_mesh_block(const Case& c, const E& e) {
+  const std::string m = e.what();
+  if (m.rfind(c.file, 0) == 0) throw E(m);
+  const bool plot3d = c.params("mesh").has("type") && c.params("mesh").text("type") == "plot3d";
+  // A coordinate file's own errors start with its path.
+  const Params* geo = c.has("geometry") ? &c.params("geometry") : nullptr;
+  const bool from_airfoil_file =
+      geo && ((geo->has("file") && m.find(geo->text("file")) != std::string::npos) ||
+              (geo->has("airfoil") && m.find(geo->text("airfoil")) != std::string::npos));
+  const bool names_block = m.rfind("mesh.", 0) == 0 || m.rfind("mesh:", 0) == 0 || m.rfind("geometry.", 0) == 0 ||
+                           m.rfind("geometry:", 0) == 0;
+  const std::string where = names_block ? ""
+                            : from_airfoil_file                                      ? "geometry: "
+                            : plot3d                                                 ? "mesh.file: "
+                                                                                     : "mesh: ";
+  throw E(c.file + ": " + where + m);
+}
+}  // namespace
+
 grid::Grid airfoil_case_grid(const Case& c, bool viscous_run, Progress& progress) {
-  grid::Grid g = grid::build_airfoil_grid(c.params("geometry"), c.params("mesh"),
-                                          [&](const std::string& p) { return c.resolve_path(p); });
+  grid::Grid g;
+  try {
+    g = grid::build_airfoil_grid(c.params("geometry"), c.params("mesh"),
+                                 [&](const std::string& p) { return c.resolve_path(p); });
+  } catch (const ConfigError& e) {
+    rethrow_in_mesh_block(c, e);
+  } catch (const GridError& e) {
+    rethrow_in_mesh_block(c, e);
+  } catch (const IoError& e) {
+    rethrow_in_mesh_block(c, e);
+  }
   int viscous = 0;
   for (auto& p : g.patches)
     if (p.type == grid::BcType::ViscousWall) ++viscous;
@@ -159,6 +192,11 @@ RunStatus run_airfoil(RunContext& ctx) {
   if (ctx.restart) {
     session.restart(*ctx.restart);
     ctx.progress.message(fmt::format("restarted from {} at iteration {}", ctx.restart->string(), session.iteration()));
+    // Nothing left to run would report the zero forces of no iteration.
+    if (session.iteration() >= st.max_iterations)
+      throw ConfigError(fmt::format("{}: solver.max_iterations: --restart {} is at iteration {}, at or past "
+                                    "solver.max_iterations = {}; raise it to continue",
+                                    c.file, ctx.restart->string(), session.iteration(), st.max_iterations));
   }
   ctx.progress.message(fmt::format("{}: {} cells ({}), M = {}, alpha = {} deg, flux {}{}", c.name,
                                    solver.cell_count(), solver.two_dimensional() ? "2-D" : "3-D", fc.mach,
@@ -166,7 +204,8 @@ RunStatus run_airfoil(RunContext& ctx) {
                                    viscous_run ? fmt::format(", Re = {:g}, T = {} K, turbulence {}", fc.viscous.reynolds,
                                                              fc.viscous.temperature_k, turb_plugin.empty() ? kEulerTurbulence : turb_plugin)
                                                : std::string(", Euler")));
-  SteadyHistory history(ctx.out_dir / "history.csv");
+  SteadyHistory history(ctx.out_dir / "history.csv",
+                        ctx.restart ? std::optional<int>(session.iteration()) : std::nullopt);
   const auto t0 = std::chrono::steady_clock::now();
   const int first_iteration = session.iteration();
   const SteadyResult r = session.run_steady([&](const IterationRecord& rec) {

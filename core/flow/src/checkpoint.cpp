@@ -12,6 +12,7 @@
 #include "rotorflow/core/output.hpp"
 #include "rotorflow/flow/flow_solver.hpp"
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::flow {
 
@@ -45,6 +46,8 @@ void FlowSolver::save_checkpoint(const std::filesystem::path& path, const std::v
 }
 
 std::vector<double> FlowSolver::load_checkpoint(const std::filesystem::path& path, std::vector<double>* aux) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(path, "checkpoint");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("{}: cannot open checkpoint", path.string()));
   std::stringstream ss;
@@ -144,6 +147,7 @@ std::vector<double> FlowSolver::restore_checkpoint_bytes(const std::string& s, c
     throw IoError(fmt::format("{}: not a checkpoint of this case ({})", name, why));
   };
   auto get = [&](void* dst, std::size_t bytes) {
+    if (bytes == 0) return;  // an empty record: dst may be null (UBSan, memcpy)
     if (bytes > s.size() - pos) fail("file too short");
     std::memcpy(dst, s.data() + pos, bytes);
     pos += bytes;

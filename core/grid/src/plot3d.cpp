@@ -13,12 +13,15 @@
 #include <fmt/format.h>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/input_file.hpp"
 
 namespace rotorflow::grid {
 
 namespace {
 
 std::string read_all(const std::filesystem::path& file) {
+  // Not a regular file (a FIFO, a directory, /dev/zero): refused before opening.
+  require_regular_file(file, "PLOT3D file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw IoError(fmt::format("{}: cannot open", file.string()));
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -141,6 +144,11 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
   int ndim = 0;
   if (first_line_count == 1) {
     nb = token_int(file, tok[0], "number of blocks");
+    // Each block needs at least its dimensions: a count beyond the file's
+    // values is a bad header, not an allocation (nor an overflow of nb * 3).
+    if (static_cast<std::size_t>(nb) > tok.size())
+      throw IoError(fmt::format("{}:{}: block count {} is more than the {} values the file holds", file.string(),
+                                tok[0].line, nb, tok.size()));
     pos = 1;
   } else if (first_line_count == 2 || first_line_count == 3) {
     ndim = first_line_count;  // single block without a block count
@@ -159,11 +167,19 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
         const Token& t = tok[pos + static_cast<std::size_t>(b * nd + a)];
         const std::string s(t.begin, t.len);
         if (s.find_first_not_of("0123456789") != std::string::npos) return 0;
+        if (s.size() > 9)
+          throw IoError(fmt::format("{}:{}: block dimension {} is out of range (at most 999999999)", file.string(),
+                                    t.line, s));
         d[a] = std::stol(s);
         if (d[a] <= 0) return 0;
       }
       dims.push_back(d);
-      total += static_cast<std::size_t>(nd) * d[0] * d[1] * d[2];
+      // In double: three 9-digit dimensions overflow 64 bits; more values than
+      // the file holds cannot add up.
+      const double n = static_cast<double>(nd) * static_cast<double>(d[0]) * static_cast<double>(d[1]) *
+                       static_cast<double>(d[2]);
+      if (n > static_cast<double>(tok.size())) return 0;
+      total += static_cast<std::size_t>(n);
     }
     return total;
   };
@@ -179,15 +195,24 @@ Grid read_formatted(const std::filesystem::path& file, const std::string& bytes)
       const auto need3 = total_for(3, dims);
       const auto need2 = total_for(2, dims);
       throw IoError(fmt::format("{}:{}: {} block(s): the file holds {} values after the header, expected {} (3-D) "
-                                "or {} (2-D)", file.string(), tok[0].line, nb, tok.size() - pos - nb * 3, need3,
+                                "or {} (2-D)", file.string(), tok[0].line, nb,
+                                // never negative (an unsigned wrap printed 18446744073709551615)
+                                tok.size() > pos + nb * 3 ? tok.size() - pos - nb * 3 : 0, need3,
                                 need2));
     }
   } else {
     for (int a = 0; a < ndim; ++a) token_int(file, tok[a], "block dimension");
     const auto need = total_for(ndim, dims);
-    if (pos + ndim + need != tok.size())
-      throw IoError(fmt::format("{}:{}: block of {} x {} x {} needs {} values, the file holds {}", file.string(),
-                                tok[0].line, dims[0][0], dims[0][1], dims[0][2], need, tok.size() - ndim));
+    // need == 0: the dimensions ask for more values than the file holds (found
+    // by the PLOT3D fuzz target: "3 1" read six values past the end).
+    if (need == 0 || pos + ndim + need != tok.size()) {
+      if (dims.empty())
+        throw IoError(fmt::format("{}:{}: bad block dimensions", file.string(), tok[0].line));
+      const double want = static_cast<double>(ndim) * static_cast<double>(dims[0][0]) *
+                          static_cast<double>(dims[0][1]) * static_cast<double>(dims[0][2]);
+      throw IoError(fmt::format("{}:{}: block of {} x {} x {} needs {:.0f} values, the file holds {}", file.string(),
+                                tok[0].line, dims[0][0], dims[0][1], dims[0][2], want, tok.size() - ndim));
+    }
   }
   pos += static_cast<std::size_t>(nb * ndim);
   Grid g;

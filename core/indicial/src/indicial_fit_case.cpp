@@ -18,6 +18,8 @@ BlockSpec input_block() {
   b.name = "input";
   b.required = true;
   b.doc = "the response history to fit";
+  // Not declared with unit "file" (which `check` opens): it is usually the
+  // loads.csv of a run made after this case file is written.
   b.schema.add_string("file").make_required().with_doc("CSV file with a header line (e.g. loads.csv of an unsteady "
                                                       "run); relative to the case file");
   b.schema.add_string("column", std::string("cn")).with_doc("response column");

@@ -100,7 +100,9 @@ TEST(RotorCfdCase, StationsOutsideTheBladeAreRefused) {
   const fs::path dir = scratch("bad");
   const fs::path file = write_case(dir);
   EXPECT_THROW(load_case(file.string(), {"output.stations=0.5 1.2"}, env.kinds, env.registry), ConfigError);
-  EXPECT_THROW(load_case(file.string(), {"solver.mode=unsteady"}, env.kinds, env.registry), ConfigError);
+  // Forward flight and cyclic pitch need the time-accurate mode.
+  EXPECT_THROW(load_case(file.string(), {"flow.mu=0.2"}, env.kinds, env.registry), ConfigError);
+  EXPECT_THROW(load_case(file.string(), {"rotor.theta1s_deg=-5"}, env.kinds, env.registry), ConfigError);
   nlohmann::json s;
   // Inside (0, 1) but inboard of the root cut-out's first strip: refused at run time.
   try {
