@@ -92,8 +92,8 @@ RunStatus run_forward_flight(RunContext& ctx, BladeGrid bg) {
   const grid::Grid g0 = gm.grid_at(0.0);
 
   flow::FlowConditions fc;
-  fc.mach = mu * tip_mach;
   const double as = fp.real("alpha_s_deg") * kDeg;
+  fc.mach = mu * tip_mach / std::cos(as);  // mu = V cos(alpha_s) / (Omega R), thesis Section 2.4
   fc.direction = std::array<double, 3>{0.0, -std::sin(as), std::cos(as)};
   fc.reference_mach = tip_mach;
   fc.chord = 1.0;

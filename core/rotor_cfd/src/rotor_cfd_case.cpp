@@ -55,7 +55,8 @@ ParamSchema rotor_flow_schema() {
   s.add_real("mu", 0.0).range(0, 1).with_unit("-")
       .with_doc("advance ratio V / (Omega R); > 0 needs solver.mode unsteady (forward flight)");
   s.add_real("alpha_s_deg", 0.0).range(-30, 30).with_unit("deg")
-      .with_doc("shaft tilt, aft positive: the free stream passes down through the disc at V sin(alpha_s)");
+      .with_doc("longitudinal shaft tilt, forward positive (thesis Eqs. 2.71-2.72): the free stream V = mu Omega R / "
+                "cos(alpha_s) passes down through the disc at mu tan(alpha_s) Omega R");
   flow::add_gas_and_viscous_keys(s);
   return s;
 }
