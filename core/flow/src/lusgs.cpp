@@ -59,7 +59,8 @@ void FlowSolver::implicit_diagonal(BlockData& b, double cfl, bool line) {
         // The line solver (line) adds its 5x5 blocks of the flux Jacobians
         // to V/dtau + BDF term itself.
         // Rotating frame: the momentum source's spectral radius |omega| V.
-        const double sum_extra = frame_ ? omega_abs * M.volume[c] : 0.0;
+        const double sum_extra =
+            frame_ ? omega_abs * M.volume[c] + std::abs(frame_divergence_[&b - blocks_.data()][c]) : 0.0;
         if (!vb) {
           b.diag[c] = sum_extra + (line ? sum / cfl + (ptime_.active ? time_diag * b.vt[0][c] : 0.0)
                                         : sum * (1.0 / cfl + eps1) + (ptime_.active ? time_diag * b.vt[0][c] : 0.0));

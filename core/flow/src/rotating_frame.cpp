@@ -61,6 +61,27 @@ void FlowSolver::set_rotating_frame(const grid::Grid& grid, const motion::Rotati
       }
     }
   }
+  // The steady apparent-volume term: each cell's outward sum of grid fluxes.
+  frame_divergence_.assign(blocks_.size(), {});
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    const BlockData& b = blocks_[bi];
+    const BlockLayout& L = b.m.layout;
+    auto& div = frame_divergence_[bi];
+    div.assign(L.padded_size(), 0.0);
+    for (int k = 0; k < L.ck; ++k)
+      for (int j = 0; j < L.cj; ++j)
+        for (int i = 0; i < L.ci; ++i) {
+          const int cc[3] = {i, j, k};
+          double sum = 0.0;
+          for (int d = 0; d < L.flux_dirs(); ++d) {
+            const std::size_t f0 = d == 0 ? L.face_index(0, cc[0], j, k)
+                                   : d == 1 ? L.face_index(1, cc[1], i, k)
+                                            : L.face_index(2, cc[2], i, j);
+            sum += b.grid_flux[d][f0 + 1] - b.grid_flux[d][f0];
+          }
+          div[L.idx(i, j, k)] = field ? sum : 0.0;  // without u' it is round-off: left out
+        }
+  }
   frame_ = frame;
   line_stale_ = true;
   if (visc_)
@@ -68,9 +89,13 @@ void FlowSolver::set_rotating_frame(const grid::Grid& grid, const motion::Rotati
 }
 
 void FlowSolver::add_rotation_source() {
-  // R += V rho omega x u: the absolute momentum written in rotating axes.
+  // R += V rho omega x u: the absolute momentum written in rotating axes;
+  // and q times the cell's net grid flux (the apparent volume's rate, with a
+  // field velocity).
   const motion::Vec3 w = frame_->omega;
-  for (auto& b : blocks_) {
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    BlockData& b = blocks_[bi];
+    const double* div = frame_divergence_[bi].data();
     const BlockLayout& L = b.m.layout;
     const double* vol = b.m.volume.data();
     for_range(threads_, L.ck * L.cj, 16, [&](int r0, int r1) {
@@ -81,6 +106,8 @@ void FlowSolver::add_rotation_source() {
           b.res[1][c] += vol[c] * (w[1] * mz - w[2] * my);
           b.res[2][c] += vol[c] * (w[2] * mx - w[0] * mz);
           b.res[3][c] += vol[c] * (w[0] * my - w[1] * mx);
+          if (div[c] != 0.0)
+            for (int v = 0; v < 5; ++v) b.res[v][c] += b.q[v][c] * div[c];
         }
       }
     });

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "flow_test_grids.hpp"
 #include "rotorflow/flow/flow_solver.hpp"
@@ -180,4 +181,30 @@ TEST(RotatingFrame, AUniformFieldVelocityKeepsTheFluidAtRest) {
                                       for (std::size_t n = 0; n < f.n; ++n) f.u[n] = f.v[n] = f.w[n] = std::nan("");
                                     }),
                NumericalError);
+}
+
+TEST(RotatingFrame, ANonUniformFieldVelocityKeepsTheFluidAtRestThroughTheApparentVolumeTerm) {
+  // A field velocity with a large discrete divergence (random per face, as a
+  // vortex filament crossing a coarse cell gives): without the apparent-volume
+  // term the fluid at rest would see mass sources of that size; with it the
+  // state at rest stays exact.
+  const grid::Grid g = fixtures::farfield_box(11, 9, 7, 0.35, 5);
+  FlowConditions fc;
+  fc.mach = 0.0;
+  fc.reference_mach = 0.5;
+  FlowSolver s(g, fc, fixtures::roe("koren"));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  s.set_rotating_frame(g, tilted_frame(), [&](motion::FieldVelocitySamples& f) {
+    for (std::size_t n = 0; n < f.n; ++n) {
+      f.u[n] = u(rng);
+      f.v[n] = u(rng);
+      f.w[n] = u(rng);
+    }
+  });
+  s.compute_residual();
+  EXPECT_LT(max_residual_per_area(s), 1e-13);
+  for (int n = 0; n < 3; ++n) ASSERT_TRUE(s.lusgs_iteration(20.0));
+  s.compute_residual();
+  EXPECT_LT(max_residual_per_area(s), 1e-13);
 }

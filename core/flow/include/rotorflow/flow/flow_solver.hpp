@@ -124,8 +124,11 @@ class FlowSolver {
   // frame's axes) by the field velocity approach (Eqs. 2.20-2.21): every
   // face's grid flux gets -u' . S at its centre. Steady, so there is no
   // apparent volume to absorb the discrete divergence of u': a non-uniform u'
-  // leaves that (small, O(h^2) for a smooth divergence-free field) as a mass
-  // source. Call again to replace u' (e.g. after a wake update).
+  // would leave that discrete divergence as a mass source; the residual gets
+  // q times each cell's outward sum of grid fluxes instead, the steady limit of
+  // the thesis's apparent volume (d(Vt q)/dt = q sum(grid flux) for a steady
+  // q), so a uniform state stays exact whatever u' (a vortex filament crossing
+  // a coarse cell included). Call again to replace u' (e.g. after a wake update).
   void set_rotating_frame(const grid::Grid& grid, const motion::RotatingFrame& frame,
                           const motion::FieldVelocity& field = {});
   const std::optional<motion::RotatingFrame>& rotating_frame() const { return frame_; }
@@ -239,6 +242,9 @@ class FlowSolver {
   double vortex_cl_ = 0.0;
   PhysicalTimeTerm ptime_;
   std::optional<motion::RotatingFrame> frame_;
+  // Per block, padded cell index: the outward sum of the frame's grid fluxes
+  // (zero to round-off without a field velocity).
+  std::vector<std::vector<double>> frame_divergence_;
   void add_rotation_source();
   void store_wall_velocity(const WallFace& wf, std::array<double, 3> v);
   ImplicitScheme implicit_ = ImplicitScheme::Lusgs;
