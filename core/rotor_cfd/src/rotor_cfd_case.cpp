@@ -307,13 +307,17 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
     ctx.progress.message(fmt::format("wake update {} at iteration {}: CT (circulation) {:.6f}, change {:.2e}",
                                      wake->updates(), iteration, ct, wake_change));
   };
-  CsvWriter history(ctx.out_dir / "history.csv", {"iteration", "time", "residual", "residual_drop", "cfl", "ct", "cq"});
+  CsvWriter history(ctx.out_dir / "history.csv", {"iteration", "time", "residual", "residual_drop", "cfl", "ct", "cq",
+                                                  "max_res_rho", "max_block", "max_i", "max_j", "max_k"});
   const auto t0 = std::chrono::steady_clock::now();
   const int first_iteration = session.iteration();
   const flow::SteadyResult r = session.run_steady([&](const flow::IterationRecord& rec) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const RotorTotals tt = totals();
-    history.row({static_cast<double>(rec.iteration), t, rec.norms.l2[0], rec.residual_drop, rec.cfl, tt.ct, tt.cq});
+    const auto& n = rec.norms;
+    history.row({static_cast<double>(rec.iteration), t, n.l2[0], rec.residual_drop, rec.cfl, tt.ct, tt.cq, n.max[0],
+                 static_cast<double>(n.max_block), static_cast<double>(n.max_i), static_cast<double>(n.max_j),
+                 static_cast<double>(n.max_k)});
     const int done = rec.iteration - first_iteration;
     const double left = done > 0 ? t / done * (st.max_iterations - rec.iteration) : 0.0;
     ctx.progress.status(fmt::format("iter {:5d}  res {:.3e} (drop {:.2f})  CT {:.6f}  CQ {:.7f}  <= {:.0f} s left",
