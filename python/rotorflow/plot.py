@@ -309,7 +309,13 @@ class Plotter:
             a = ax[0][0]
             for r in stations:
                 m = np.abs(t["r_R"] - r) < 1e-9
-                psi, y = self.periodic(t["psi_deg"][m], t[q][m])
+                # A time-accurate run writes every step of several revolutions:
+                # the rows are in time order, so the last value per azimuth is
+                # the last revolution's.
+                last = {}
+                for p_deg, v in zip(t["psi_deg"][m], t[q][m]):
+                    last[round(float(p_deg), 6)] = v
+                psi, y = self.periodic(np.array(list(last.keys())), np.array(list(last.values())))
                 a.plot(psi, y, lw=1.2, label=f"r/R = {r:.3g}")
             a.set_xlim(0, 360)
             a.set_xticks(range(0, 361, 45))
