@@ -20,6 +20,7 @@
 #include "rotorflow/rotor_cfd/blade_sections.hpp"
 #include "rotorflow/rotor_cfd/hover_wake.hpp"
 #include "rotor_cfd_internal.hpp"
+#include "rotorflow/wake_rotor/wake_coupling.hpp"
 #include "rotorflow/wake_rotor/wake_plugins.hpp"
 #include "rotorflow/sdk/errors.hpp"
 #include "rotorflow/sdk/flux_scheme.hpp"
@@ -349,6 +350,14 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   const RotorTotals tt = totals();
   if (wake_history) wake_history->flush();
   if (wake && wake->ready()) {
+    // The last wake geometry (DESIGN.md §5 wake.csv, metres and m^2/s; the
+    // hub frame of the wake model, i.e. of the mirror-image counter-clockwise
+    // rotor, see hover_wake.hpp).
+    const double radius_m = bg.radius * bg.chord_m;
+    const double tip_speed = tip_mach * ip.real("sound_speed_m_s");
+    wake_rotor::write_wake_csv(ctx.out_dir / "wake.csv", wake->solution().geometry, 0, radius_m, tip_speed * radius_m);
+    if (op.flag("vtk"))
+      wake_rotor::write_wake_vtk(ctx.out_dir / "wake.vtk", wake->solution().geometry, 0, radius_m, tip_speed * radius_m);
     // The wake's induced velocity at the strips' quarter chords (Omega R units,
     // blade frame: lambda positive down, radial outward, in-plane along -x,
     // the direction the blade moves).

@@ -146,4 +146,7 @@ TEST(RotorCfdCase, WakeInflowIsDownwashInsideTheTipVortexAndLowersThrust) {
     }
   }
   EXPECT_GT(inboard, 0);
+  std::ifstream wk(dir / "wake" / "wake.csv");
+  ASSERT_TRUE(std::getline(wk, line));
+  EXPECT_EQ(line, "blade,filament,age_deg,x,y,z,gamma,core_radius");
 }
