@@ -20,6 +20,7 @@
 #include "rotorflow/core/output.hpp"
 #include "rotorflow/flow/flow_outputs.hpp"
 #include "rotorflow/flow/flow_params.hpp"
+#include "rotorflow/rotor_cfd/blade_motion.hpp"
 #include "rotorflow/rotor_cfd/blade_sections.hpp"
 #include "rotorflow/sdk/errors.hpp"
 
@@ -28,18 +29,6 @@ namespace rotorflow::rotor_cfd {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// mean + c cos(Omega t) + s sin(Omega t) as PitchMotion's mean + A sin(Omega t + phase).
-motion::PitchMotion harmonic_rotation(double mean, double c, double s, double omega, const motion::Vec3& axis) {
-  motion::PitchMotion m;
-  m.mean = mean;
-  m.amplitude = std::hypot(c, s);
-  m.phase = std::atan2(c, s);
-  m.omega = omega;
-  m.pivot = {0.0, 0.0, 0.0};
-  m.nose_up_axis = axis;
-  return m;
-}
 
 // The grid and loads of the session turned back by the shaft rotation psi
 // (about -y): the blade frame the sections are resolved in.
@@ -67,6 +56,32 @@ void to_blade_frame(double psi, grid::Grid& g, std::vector<flow::WallFaceLoad>& 
 
 }  // namespace
 
+// mean + c cos(Omega t) + s sin(Omega t) as PitchMotion's mean + A sin(Omega t + phase).
+namespace {
+motion::PitchMotion harmonic_rotation(double mean, double c, double s, double omega, const motion::Vec3& axis) {
+  motion::PitchMotion m;
+  m.mean = mean;
+  m.amplitude = std::hypot(c, s);
+  m.phase = std::atan2(c, s);
+  m.omega = omega;
+  m.pivot = {0.0, 0.0, 0.0};
+  m.nose_up_axis = axis;
+  return m;
+}
+
+}  // namespace
+
+motion::GridMotion forward_flight_motion(const grid::Grid& blade, const BladeControls& c, double omega) {
+  motion::GridMotion gm(blade);
+  gm.add_rigid(harmonic_rotation(c.theta0, c.theta1c, c.theta1s, omega, {0.0, 0.0, -1.0}));
+  gm.add_rigid(harmonic_rotation(c.beta0, c.beta1c, c.beta1s, omega, {-1.0, 0.0, 0.0}));
+  motion::AxisRotation shaft;
+  shaft.axis = {0.0, -1.0, 0.0};
+  shaft.rate = omega;
+  gm.add_rigid(shaft);
+  return gm;
+}
+
 RunStatus run_forward_flight(RunContext& ctx, BladeGrid bg) {
   const Case& c = ctx.c;
   const Params& fp = c.params("flow");
@@ -78,17 +93,14 @@ RunStatus run_forward_flight(RunContext& ctx, BladeGrid bg) {
   const double tip_mach = fp.real("tip_mach"), mu = fp.real("mu");
   const double omega = tip_mach / bg.radius;
 
-  // Motion: pitch about the blade's pitch axis (-z is nose-up), rigid flap
-  // about the hub centre (-x lifts the tip, +z radial), shaft rotation.
-  motion::GridMotion gm(bg.grid);
-  gm.add_rigid(harmonic_rotation(rp.real("collective_deg") * kDeg, rp.real("theta1c_deg") * kDeg,
-                                 rp.real("theta1s_deg") * kDeg, omega, {0.0, 0.0, -1.0}));
-  gm.add_rigid(harmonic_rotation(rp.real("beta0_deg") * kDeg, rp.real("beta1c_deg") * kDeg,
-                                 rp.real("beta1s_deg") * kDeg, omega, {-1.0, 0.0, 0.0}));
-  motion::AxisRotation shaft;
-  shaft.axis = {0.0, -1.0, 0.0};
-  shaft.rate = omega;
-  gm.add_rigid(shaft);
+  BladeControls bc;
+  bc.theta0 = rp.real("collective_deg") * kDeg;
+  bc.theta1c = rp.real("theta1c_deg") * kDeg;
+  bc.theta1s = rp.real("theta1s_deg") * kDeg;
+  bc.beta0 = rp.real("beta0_deg") * kDeg;
+  bc.beta1c = rp.real("beta1c_deg") * kDeg;
+  bc.beta1s = rp.real("beta1s_deg") * kDeg;
+  const motion::GridMotion gm = forward_flight_motion(bg.grid, bc, omega);
   const grid::Grid g0 = gm.grid_at(0.0);
 
   flow::FlowConditions fc;

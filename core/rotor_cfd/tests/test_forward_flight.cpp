@@ -1,8 +1,8 @@
 // The moving blade mesh of forward flight keeps a uniform flow uniform (the
 // GCL of core/motion on the rotor's motion): the Caradonna-Tung C-H mesh with
 // every wall and the root plane made far field, pitched by a collective plus
-// cyclic, rigidly flapped and rotated about the shaft exactly as
-// forward_flight.cpp moves it, in a free stream of mu Omega R at a shaft
+// cyclic, rigidly flapped and rotated about the shaft by the kind's own
+// forward_flight_motion, in a free stream of mu Omega R at a shaft
 // tilt; BDF2 steps of 5 deg of azimuth: the residual R*/V of every step's
 // first subiteration stays at round-off. A grid flux without the GCL (the
 // swept volumes replaced by the face velocity times the new area) leaves
@@ -17,22 +17,13 @@
 #include "rotorflow/grid/blade_mesh.hpp"
 #include "rotorflow/grid/blade_planform.hpp"
 #include "rotorflow/motion/grid_motion.hpp"
+#include "rotorflow/rotor_cfd/blade_motion.hpp"
 
 using namespace rotorflow;
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-motion::PitchMotion harmonic(double mean, double c, double s, double omega, const motion::Vec3& axis) {
-  motion::PitchMotion m;
-  m.mean = mean;
-  m.amplitude = std::hypot(c, s);
-  m.phase = std::atan2(c, s);
-  m.omega = omega;
-  m.pivot = {0, 0, 0};
-  m.nose_up_axis = axis;
-  return m;
-}
 }  // namespace
 
 TEST(ForwardFlight, UniformFlowStaysUniformOnThePitchingFlappingRotatingBladeMesh) {
@@ -54,13 +45,14 @@ TEST(ForwardFlight, UniformFlowStaysUniformOnThePitchingFlappingRotatingBladeMes
   for (auto& p : g.patches)
     if (p.type == grid::BcType::InviscidWall || p.type == grid::BcType::Symmetry) p.type = grid::BcType::FarField;
   const double tip_mach = 0.6, radius = planform.radius / c, omega = tip_mach / radius;
-  motion::GridMotion gm(g);
-  gm.add_rigid(harmonic(10 * kDeg, 3 * kDeg, -7 * kDeg, omega, {0, 0, -1}));
-  gm.add_rigid(harmonic(2 * kDeg, -1 * kDeg, 1.5 * kDeg, omega, {-1, 0, 0}));
-  motion::AxisRotation shaft;
-  shaft.axis = {0, -1, 0};
-  shaft.rate = omega;
-  gm.add_rigid(shaft);
+  rotor_cfd::BladeControls bc;
+  bc.theta0 = 10 * kDeg;
+  bc.theta1c = 3 * kDeg;
+  bc.theta1s = -7 * kDeg;
+  bc.beta0 = 2 * kDeg;
+  bc.beta1c = -1 * kDeg;
+  bc.beta1s = 1.5 * kDeg;
+  const motion::GridMotion gm = rotor_cfd::forward_flight_motion(g, bc, omega);
   flow::FlowConditions fc;
   fc.mach = 0.35 * tip_mach;
   fc.direction = std::array<double, 3>{0.0, -std::sin(-5 * kDeg), std::cos(-5 * kDeg)};
