@@ -5,8 +5,28 @@
 #include <fmt/format.h>
 
 #include "rotorflow/sdk/errors.hpp"
+#include "rotorflow/sdk/flux_scheme.hpp"
+#include "rotorflow/sdk/turbulence_model.hpp"
 
 namespace rotorflow::flow {
+
+BlockSpec flux_block_spec(const std::string& default_plugin) {
+  BlockSpec b;
+  b.name = "flux";
+  b.doc = "inviscid numerical flux";
+  b.plugin_kind = FluxScheme::kKind;
+  b.default_plugin = default_plugin;
+  return b;
+}
+
+BlockSpec turbulence_block_spec(const std::string& default_plugin) {
+  BlockSpec b;
+  b.name = "turbulence";
+  b.doc = "turbulence model (none for Euler)";
+  b.plugin_kind = TurbulenceModel::kKind;
+  b.default_plugin = default_plugin;
+  return b;
+}
 
 void add_gas_and_viscous_keys(ParamSchema& s) {
   s.add_real("gamma", 1.4).range(1, 2, false, true).with_unit("-").with_doc("ratio of specific heats");

@@ -4,6 +4,7 @@
 // FlowConditions, SteadySettings, UnsteadySettings and SessionOptions, used by
 // every case kind that runs the flow solver (airfoil, airfoil_table, and the
 // rotor kinds to come) and tested on its own.
+#include "rotorflow/core/case_kind.hpp"
 #include "rotorflow/flow/flow_session.hpp"
 #include "rotorflow/sdk/params.hpp"
 
@@ -13,6 +14,11 @@ namespace rotorflow::flow {
 ParamSchema flow_schema();
 ParamSchema solver_schema();
 ParamSchema output_schema();
+
+// The model blocks every flow case kind has: `flux` (a FluxScheme plugin) and
+// `turbulence` (a TurbulenceModel plugin; none for Euler).
+BlockSpec flux_block_spec(const std::string& default_plugin);
+BlockSpec turbulence_block_spec(const std::string& default_plugin);
 
 // The gas, slip-wall and viscous keys of a `flow` block (gamma, wall_pressure,
 // slip_wall, reynolds and the viscous settings), shared by the case kinds whose
