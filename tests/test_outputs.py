@@ -36,7 +36,16 @@ RUNS = [
     ("indicial_fit", "cases/indicial_fit_table42_m06.info", []),
     ("airfoil_table", "cases/airfoil_table_naca0012_euler.info",
      ["mesh.wrap=65", "mesh.normal=17", "table.machs=0.5", "table.alphas_deg=0,4", "solver.max_iterations=200"]),
-    ("pitching", "pitching_euler.info", []),  # PITCHING below, written into the work folder
+    ("pitching", "pitching_euler.info", []),
+    # rotor_cfd on a small blade mesh: hover with the wake inflow, forward flight.
+    ("rotor_cfd_hover", "cases/caradonna_tung_hover.info",
+     ["mesh.wrap=49", "mesh.normal=13", "mesh.span=9", "mesh.tip_span=5", "mesh.farfield_chords=6",
+      "solver.max_iterations=40", "inflow.model=wake", "inflow.first_update=20", "wake.turns=2",
+      "output.stations=0.5 0.8"]),
+    ("rotor_cfd_forward", "cases/uh60a_prescribed_c8534.info",
+     ["mesh.wrap=49", "mesh.normal=13", "mesh.span=9", "mesh.tip_span=5", "mesh.farfield_chords=6",
+      "solver.dpsi_deg=10", "solver.revolutions=0.1", "solver.subiterations=3",
+      "output.stations=0.7 0.9"]),  # PITCHING below, written into the work folder
 ]
 
 # One pitch cycle (k = 0.081, M 0.6: period 64.6 c/a_inf) of the AGARD case, Euler, coarse.

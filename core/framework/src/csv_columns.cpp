@@ -54,6 +54,7 @@ const Dict& dictionary() {
       {{"history.csv", "residual_drop"}, "orders of magnitude the RMS density residual fell since iteration 1 (-)"},
       {{"history.csv", "ct"}, "rotor thrust coefficient T / (rho pi R^2 (Omega R)^2), all blades (-)"},
       {{"history.csv", "cq"}, "rotor torque coefficient Q / (rho pi R^2 (Omega R)^2 R), all blades (-)"},
+      {{"history.csv", "converged"}, "1 when the step's subiterations met their tolerance, else 0 (rotor_cfd forward flight)"},
       {{"strips.csv", "r_lo_R"}, "inboard edge of the spanwise strip (a k row of wall faces), r/R (-)"},
       {{"strips.csv", "r_hi_R"}, "outboard edge of the spanwise strip, r/R (-)"},
       {{"strips.csv", "chord"}, "chord of the strip's section (reference chords, the chord at 0.75 R)"},
