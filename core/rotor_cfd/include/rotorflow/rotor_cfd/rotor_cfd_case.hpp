@@ -15,8 +15,12 @@
 // Hover is a steady problem in the blade's rotating frame (FlowSolver::
 // set_rotating_frame: absolute velocity, grid fluxes of omega x r, the source
 // rho omega x u), marched in pseudo-time with local time steps; the blade is
-// one of `blades` identical ones, the others enter only through CT, CQ (no
-// periodic sector and no wake model: the far field is at rest, see README).
+// one of `blades` identical ones, the others enter only through CT, CQ and,
+// with `inflow { model wake }`, through the wake model's induced velocity
+// (field velocity approach). Forward flight (solver.mode unsteady,
+// revolutions, dpsi_deg; cyclic pitch and rigid flap in the rotor block, mu
+// and alpha_s_deg in the flow block) is time-accurate on the moving mesh
+// (forward_flight.cpp); airloads.csv then has every step.
 //
 // Outputs: summary keys ct, cq, ct_sigma, figure_of_merit, iterations,
 // residual_drop, cells, stations; history.csv (iteration, time, residual,
