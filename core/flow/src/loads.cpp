@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "face_position.hpp"
 #include "rotorflow/flow/flow_solver.hpp"
 
 namespace rotorflow::flow {
@@ -106,13 +107,8 @@ std::vector<WallFaceLoad> FlowSolver::wall_loads() const {
   for (const auto& wf : walls_) {
     const BlockMetrics& M = blocks_[wf.block].m;
     const FaceForce f = face_force(wf);
-    const BlockLayout& L = M.layout;
-    const int nf = L.cells(wf.dir) + 1;
-    const int line = static_cast<int>(wf.face / nf), na = wf.dir == 0 ? L.cj : L.ci;
-    std::array<int, 3> node{};
-    node[wf.dir] = static_cast<int>(wf.face % nf);
-    node[wf.dir == 0 ? 1 : 0] = line % na;
-    node[wf.dir == 2 ? 1 : 2] = line / na;
+    const detail::FacePosition p = detail::face_position(M.layout, wf.dir, wf.face);
+    const std::array<int, 3> node = detail::face_node(wf.dir, p.f, p.a, p.b);
     out.push_back({M.fx[wf.dir][wf.face], M.fy[wf.dir][wf.face], M.fz[wf.dir][wf.face], f.total[0], f.total[1],
                    f.total[2], wf.block, wf.dir, node});
   }

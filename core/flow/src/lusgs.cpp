@@ -31,6 +31,7 @@ void FlowSolver::implicit_diagonal(BlockData& b, double cfl, bool line) {
   const bool moving = !b.grid_flux[0].empty();
   const double time_diag = ptime_.active ? ptime_.c_new / ptime_.dt : 0.0;
   const double omega_abs = frame_ ? motion::norm(frame_->omega) : 0.0;
+  const double* frame_div = frame_ ? frame_divergence_[&b - blocks_.data()].data() : nullptr;
   // Viscous runs: the thin-layer direction's faces add their viscous spectral
   // radius sigma_v to the diagonal and 2 sigma_v to the split Jacobians (the
   // scalar viscous Jacobian is symmetric: +sigma_v on the diagonal, -sigma_v
@@ -59,8 +60,7 @@ void FlowSolver::implicit_diagonal(BlockData& b, double cfl, bool line) {
         // The line solver (line) adds its 5x5 blocks of the flux Jacobians
         // to V/dtau + BDF term itself.
         // Rotating frame: the momentum source's spectral radius |omega| V.
-        const double sum_extra =
-            frame_ ? omega_abs * M.volume[c] + std::abs(frame_divergence_[&b - blocks_.data()][c]) : 0.0;
+        const double sum_extra = frame_ ? omega_abs * M.volume[c] + std::abs(frame_div[c]) : 0.0;
         if (!vb) {
           b.diag[c] = sum_extra + (line ? sum / cfl + (ptime_.active ? time_diag * b.vt[0][c] : 0.0)
                                         : sum * (1.0 / cfl + eps1) + (ptime_.active ? time_diag * b.vt[0][c] : 0.0));

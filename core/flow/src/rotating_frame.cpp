@@ -61,26 +61,21 @@ void FlowSolver::set_rotating_frame(const grid::Grid& grid, const motion::Rotati
       }
     }
   }
-  // The steady apparent-volume term: each cell's outward sum of grid fluxes.
+  // The steady apparent-volume term: each cell's outward sum of grid fluxes
+  // (motion::outward_sum, compact cell order, copied to the padded index).
+  // Without u' it is round-off and left out.
   frame_divergence_.assign(blocks_.size(), {});
   for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
     const BlockData& b = blocks_[bi];
     const BlockLayout& L = b.m.layout;
     auto& div = frame_divergence_[bi];
     div.assign(L.padded_size(), 0.0);
+    if (!field) continue;
+    const motion::FaceLayout F(grid.blocks[bi]);
+    const std::vector<double> sum = motion::outward_sum(F, b.grid_flux, L.flux_dirs());
     for (int k = 0; k < L.ck; ++k)
       for (int j = 0; j < L.cj; ++j)
-        for (int i = 0; i < L.ci; ++i) {
-          const int cc[3] = {i, j, k};
-          double sum = 0.0;
-          for (int d = 0; d < L.flux_dirs(); ++d) {
-            const std::size_t f0 = d == 0 ? L.face_index(0, cc[0], j, k)
-                                   : d == 1 ? L.face_index(1, cc[1], i, k)
-                                            : L.face_index(2, cc[2], i, j);
-            sum += b.grid_flux[d][f0 + 1] - b.grid_flux[d][f0];
-          }
-          div[L.idx(i, j, k)] = field ? sum : 0.0;  // without u' it is round-off: left out
-        }
+        for (int i = 0; i < L.ci; ++i) div[L.idx(i, j, k)] = sum[F.cell_index(i, j, k)];
   }
   frame_ = frame;
   line_stale_ = true;

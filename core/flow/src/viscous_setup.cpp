@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "face_position.hpp"
 #include "rotorflow/flow/flow_solver.hpp"
 #include "rotorflow/sdk/errors.hpp"
 
@@ -17,12 +18,7 @@ namespace {
 
 constexpr double kSutherlandK = 110.4;  // Sutherland's constant, K
 
-// Node (i, j, k) of the corner (t1, t2) in {0,1}^2 of face f of line (a, b) in direction d.
-std::array<int, 3> face_node(int d, int f, int a, int b, int t1, int t2) {
-  if (d == 0) return {f, a + t1, b + t2};
-  if (d == 1) return {a + t1, f, b + t2};
-  return {a + t1, b + t2, f};
-}
+using detail::face_node;
 
 }  // namespace
 
@@ -156,13 +152,9 @@ void FlowSolver::set_wall_velocity(const grid::Grid& plus, const grid::Grid& min
     return x;
   };
   for (const auto& wf : walls_) {
-    const BlockLayout& L = blocks_[wf.block].m.layout;
-    const int nf = L.cells(wf.dir) + 1;
-    const int f = static_cast<int>(wf.face % nf), line = static_cast<int>(wf.face / nf);
-    const int na = wf.dir == 0 ? L.cj : L.ci;
-    const int a = line % na, bb = line / na;
-    const auto xp = centre(plus.blocks[wf.block], wf.dir, f, a, bb);
-    const auto xm = centre(minus.blocks[wf.block], wf.dir, f, a, bb);
+    const detail::FacePosition p = detail::face_position(blocks_[wf.block].m.layout, wf.dir, wf.face);
+    const auto xp = centre(plus.blocks[wf.block], wf.dir, p.f, p.a, p.b);
+    const auto xm = centre(minus.blocks[wf.block], wf.dir, p.f, p.a, p.b);
     store_wall_velocity(wf, {(xp[0] - xm[0]) / two_h, (xp[1] - xm[1]) / two_h, (xp[2] - xm[2]) / two_h});
   }
 }

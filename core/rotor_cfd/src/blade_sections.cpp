@@ -12,14 +12,13 @@
 namespace rotorflow::rotor_cfd {
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 scale(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 unit(const Vec3& a) { return scale(1.0 / std::sqrt(dot(a, a)), a); }
+using motion::operator+;
+using motion::operator-;
+using motion::operator*;
+using motion::cross;
+using motion::dot;
+
+Vec3 unit(const Vec3& a) { return (1.0 / motion::norm(a)) * a; }
 
 Vec3 node_at(const grid::Block& b, int i, int j, int k) {
   const std::size_t n = b.node(i, j, k);
@@ -37,12 +36,12 @@ struct PlaneSection {
 };
 PlaneSection plane_section(const grid::Block& b, int i0, int i1, int j, int k) {
   PlaneSection s;
-  s.te = scale(0.5, add(node_at(b, i0, j, k), node_at(b, i1, j, k)));
+  s.te = 0.5 * (node_at(b, i0, j, k) + node_at(b, i1, j, k));
   double far = -1.0, rsum = 0.0;
   for (int i = i0; i <= i1; ++i) {
     const Vec3 x = node_at(b, i, j, k);
     rsum += x[2];
-    const Vec3 d = sub(x, s.te);
+    const Vec3 d = x - s.te;
     if (dot(d, d) > far) {
       far = dot(d, d);
       s.le = x;
@@ -83,12 +82,12 @@ BladeSections::BladeSections(const grid::Grid& grid, const std::vector<flow::Wal
     s.r_lo = lo.r;
     s.r_hi = hi.r;
     SectionFrame& f = s.frame;
-    f.leading_edge = scale(0.5, add(lo.le, hi.le));
-    f.trailing_edge = scale(0.5, add(lo.te, hi.te));
-    const Vec3 chord = sub(f.trailing_edge, f.leading_edge);
-    f.chord = std::sqrt(dot(chord, chord));
+    f.leading_edge = 0.5 * (lo.le + hi.le);
+    f.trailing_edge = 0.5 * (lo.te + hi.te);
+    const Vec3 chord = f.trailing_edge - f.leading_edge;
+    f.chord = motion::norm(chord);
     f.chord_dir = unit(chord);
-    f.quarter_chord = add(f.leading_edge, scale(0.25, chord));
+    f.quarter_chord = f.leading_edge + 0.25 * chord;
     f.span_dir = {0.0, 0.0, 1.0};
     f.normal_dir = unit(cross(f.span_dir, f.chord_dir));
     strips_.push_back(s);
@@ -128,11 +127,11 @@ BladeSections::BladeSections(const grid::Grid& grid, const std::vector<flow::Wal
     for (std::size_t n : members[s]) {
       const flow::WallFaceLoad& w = loads[n];
       const Vec3 fw{w.fx, w.fy, w.fz};
-      force = add(force, fw);
-      moment = add(moment, cross(sub({w.x, w.y, w.z}, st.frame.quarter_chord), fw));
+      force = force + fw;
+      moment = moment + cross(Vec3{w.x, w.y, w.z} - st.frame.quarter_chord, fw);
     }
     st.faces = static_cast<int>(members[s].size());
-    st.force = scale(1.0 / dr, force);
+    st.force = (1.0 / dr) * force;
     st.normal = dot(st.force, st.frame.normal_dir);
     st.chordwise = dot(st.force, st.frame.chord_dir);
     // Nose-up: the leading edge (-chord_dir) moving along +normal_dir, i.e. a
@@ -184,7 +183,7 @@ std::vector<SectionPressure> BladeSections::pressures(double r, const std::vecto
                                 strips_[s].k, strips_[t].k, r));
   auto x_c = [&](std::size_t strip, std::size_t n) {
     const SectionFrame& f = strips_[strip].frame;
-    return dot(sub({cp[n].x, cp[n].y, cp[n].z}, f.leading_edge), f.chord_dir) / f.chord;
+    return dot(Vec3{cp[n].x, cp[n].y, cp[n].z} - f.leading_edge, f.chord_dir) / f.chord;
   };
   std::vector<SectionPressure> out;
   for (std::size_t m = 0; m < fa.size(); ++m) {
@@ -202,8 +201,8 @@ RotorTotals rotor_totals(const std::vector<flow::WallFaceLoad>& loads, int blade
   Vec3 force{}, moment{};
   for (const auto& w : loads) {
     const Vec3 fw{w.fx, w.fy, w.fz};
-    force = add(force, fw);
-    moment = add(moment, cross(sub({w.x, w.y, w.z}, hub), fw));
+    force = force + fw;
+    moment = moment + cross(Vec3{w.x, w.y, w.z} - hub, fw);
   }
   RotorTotals t;
   // Thrust along -omega_dir x ... the rotor's thrust axis: the blade mesh's +y

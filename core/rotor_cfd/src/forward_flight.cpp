@@ -18,6 +18,7 @@
 
 #include "rotor_cfd_internal.hpp"
 #include "rotorflow/core/output.hpp"
+#include "rotorflow/flow/airfoil_case.hpp"
 #include "rotorflow/flow/flow_outputs.hpp"
 #include "rotorflow/flow/flow_params.hpp"
 #include "rotorflow/rotor_cfd/blade_motion.hpp"
@@ -103,19 +104,14 @@ RunStatus run_forward_flight(RunContext& ctx, BladeGrid bg) {
   const motion::GridMotion gm = forward_flight_motion(bg.grid, bc, omega);
   const grid::Grid g0 = gm.grid_at(0.0);
 
-  flow::FlowConditions fc;
+  flow::FlowConditions fc = rotor_flow_conditions(fp);
   const double as = fp.real("alpha_s_deg") * kDeg;
   fc.mach = mu * tip_mach / std::cos(as);  // mu = V cos(alpha_s) / (Omega R), thesis Section 2.4
   fc.direction = std::array<double, 3>{0.0, -std::sin(as), std::cos(as)};
-  fc.reference_mach = tip_mach;
-  fc.chord = 1.0;
-  fc.x_ref = 0.0;
-  fc.y_ref = 0.0;
-  flow::gas_and_viscous_from(fp, fc);
   if (viscous && !(fc.mach > 0.0))
     throw ConfigError(fmt::format("{}: flow.mu: a viscous forward-flight run needs mu > 0", c.file));
   const int threads = ctx.threads > 0 ? ctx.threads : tbb::this_task_arena::max_concurrency();
-  flow::FlowSession session(g0, fc, rotor_flow_models(c, ctx.registry, viscous), flow::session_options_from(sp, threads));
+  flow::FlowSession session(g0, fc, flow::airfoil_case_models(c, ctx.registry, viscous), flow::session_options_from(sp, threads));
   session.set_motion(gm);
   flow::UnsteadySettings us = flow::unsteady_settings_from(sp, op, ctx.out_dir / "checkpoint.bin");
   const double dpsi = sp.real("dpsi_deg") * kDeg;

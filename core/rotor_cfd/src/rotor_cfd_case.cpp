@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 
 #include "rotorflow/core/output.hpp"
+#include "rotorflow/flow/airfoil_case.hpp"
 #include "rotorflow/flow/flow_outputs.hpp"
 #include "rotorflow/flow/flow_params.hpp"
 #include "rotorflow/flow/flow_session.hpp"
@@ -126,6 +127,7 @@ BladeGrid blade_grid(const Case& c, Progress& progress, bool viscous, bool pitch
   progress.message(grid::blade_mesh_quality(b.grid).summary());
   b.chord_m = planform.reference_chord();
   b.radius = planform.radius / b.chord_m;
+  b.root_cutout = planform.root_cutout / planform.radius;
   const double theta = pitched ? c.params("rotor").real("collective_deg") * kDeg : 0.0;
   const double cs = std::cos(theta), sn = std::sin(theta);
   for (auto& blk : b.grid.blocks)
@@ -139,15 +141,15 @@ BladeGrid blade_grid(const Case& c, Progress& progress, bool viscous, bool pitch
   return b;
 }
 
-flow::FlowModels rotor_flow_models(const Case& c, const Registry& registry, bool viscous) {
-  const std::string turb_plugin = c.has("turbulence") ? c.block("turbulence").plugin : std::string("none");
-  if (!viscous && turb_plugin != "none")
-    throw ConfigError(fmt::format("{}: turbulence (plugin {}) needs a viscous run: give flow.reynolds", c.file,
-                                  turb_plugin));
-  flow::FlowModels models;
-  models.flux = c.create<FluxScheme>(registry, "flux");
-  if (viscous) models.turbulence = c.create<TurbulenceModel>(registry, "turbulence");
-  return models;
+flow::FlowConditions rotor_flow_conditions(const Params& flow) {
+  flow::FlowConditions fc;
+  fc.mach = 0.0;
+  fc.reference_mach = flow.real("tip_mach");
+  fc.chord = 1.0;  // lengths in reference chords
+  fc.x_ref = 0.0;  // the pitch axis (quarter chord of the untwisted, unswept section)
+  fc.y_ref = 0.0;
+  flow::gas_and_viscous_from(flow, fc);
+  return fc;
 }
 
 CaseKind rotor_cfd_case_kind() {
@@ -224,7 +226,7 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   const Params& fp = c.params("flow");
   const bool viscous = fp.has("reynolds");
   const std::string turb_plugin = c.has("turbulence") ? c.block("turbulence").plugin : std::string("none");
-  flow::FlowModels models = rotor_flow_models(c, ctx.registry, viscous);
+  flow::FlowModels models = flow::airfoil_case_models(c, ctx.registry, viscous);
   const Params& sp = c.params("solver");
   if (sp.text("mode") == "unsteady") return run_forward_flight(ctx, blade_grid(c, ctx.progress, viscous, false));
   const BladeGrid bg = blade_grid(c, ctx.progress, viscous, true);
@@ -232,13 +234,7 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   const int blades = static_cast<int>(rp.integer("blades"));
   const double tip_mach = fp.real("tip_mach");
 
-  flow::FlowConditions fc;
-  fc.mach = 0.0;  // hover: the air at rest
-  fc.reference_mach = tip_mach;
-  fc.chord = 1.0;
-  fc.x_ref = 0.0;
-  fc.y_ref = 0.0;
-  flow::gas_and_viscous_from(fp, fc);
+  const flow::FlowConditions fc = rotor_flow_conditions(fp);  // hover: the air at rest
   const int threads = ctx.threads > 0 ? ctx.threads : tbb::this_task_arena::max_concurrency();
   flow::FlowSession session(bg.grid, fc, std::move(models), flow::session_options_from(sp, threads));
   // Rotation about -y (the blade moves towards its leading edge, -x; thrust +y).
@@ -271,14 +267,13 @@ RunStatus run_rotor_cfd(RunContext& ctx) {
   if (ip.text("model") == "wake") {
     auto model = wake_rotor::make_wake_model(c, ctx.registry);
     auto inducer = wake_rotor::make_inducer(c, ctx.registry, model->inducer_name());
-    const grid::BladePlanform planform =
-        grid::planform_from_params(c.params("blade"), [&](const std::string& p) { return c.resolve_path(p); });
+    const double radius_m = bg.radius * bg.chord_m;
     RotorWakeInput in;
     in.blades = blades;
-    in.root_cutout = planform.root_cutout / planform.radius;
-    in.solidity = blades * bg.chord_m / (std::numbers::pi * planform.radius);
+    in.root_cutout = bg.root_cutout;
+    in.solidity = blades * bg.chord / (std::numbers::pi * bg.radius);
     const double tip_speed = tip_mach * ip.real("sound_speed_m_s");
-    in.nu = ip.real("kinematic_viscosity_m2_s") / (tip_speed * planform.radius);
+    in.nu = ip.real("kinematic_viscosity_m2_s") / (tip_speed * radius_m);
     HoverWakeSettings ws;
     ws.skip_age_deg = ip.real("skip_age_deg");
     ws.relaxation = ip.real("relaxation");

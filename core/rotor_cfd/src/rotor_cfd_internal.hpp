@@ -14,10 +14,14 @@ struct BladeGrid {
   double radius = 0.0;  // R, reference chords
   double chord = 1.0;   // reference chord, reference chords
   double chord_m = 0.0;
+  double root_cutout = 0.0;  // r_root / R
 };
 BladeGrid blade_grid(const Case& c, Progress& progress, bool viscous, bool pitched);
 
-flow::FlowModels rotor_flow_models(const Case& c, const Registry& registry, bool viscous);
+// The `flow` block's conditions with the air at rest (hover; forward flight
+// then sets the free stream): coefficients on the tip Mach number, lengths in
+// reference chords, moments about the pitch axis.
+flow::FlowConditions rotor_flow_conditions(const Params& flow);
 
 // Forward flight (solver.mode unsteady): time-accurate BDF2 with the blade
 // pitched, flapped and rotated by its prescribed motion (forward_flight.cpp).

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "rotorflow/core/plugin_loader.hpp"
+#include "built_plugins.hpp"
 #include "rotorflow/core/progress.hpp"
 #include "rotorflow/rotor_cfd/rotor_cfd_case.hpp"
 #include "rotorflow/sdk/errors.hpp"
@@ -21,15 +21,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The built plugins through the real loader (tests/support/built_plugins.hpp).
 struct Env {
-  Registry registry;
+  const Registry& registry;
   CaseKindTable kinds;
-  Env() {
-    PluginLoader loader({fs::path(ROTORFLOW_PLUGIN_DIR)});
-    for (const char* name : {"librf_flux_roe.so", "librf_turbulence_none.so", "librf_wake_model_prescribed_wake.so",
-                             "librf_wake_direct.so"})
-      loader.load_file(fs::path(ROTORFLOW_PLUGIN_DIR) / name, registry);
-    register_rotor_cfd_case_kinds(kinds);
+  Env() : registry(load_built_plugins()) { register_rotor_cfd_case_kinds(kinds); }
+  static const Registry& load_built_plugins() {
+    using test_support::load_built_plugin;
+    load_built_plugin("flux", "roe");
+    load_built_plugin("turbulence", "none");
+    load_built_plugin("wake_model", "prescribed_wake");
+    return load_built_plugin("wake", "direct");
   }
 };
 

@@ -16,10 +16,11 @@
 
 #include "rotorflow/flow/flow_state.hpp"
 #include "rotorflow/grid/structured_grid.hpp"
+#include "rotorflow/motion/vec3.hpp"
 
 namespace rotorflow::rotor_cfd {
 
-using Vec3 = std::array<double, 3>;
+using motion::Vec3;
 
 struct SectionFrame {
   Vec3 leading_edge{}, trailing_edge{}, quarter_chord{};
